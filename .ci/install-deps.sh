@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Installs the Debian packages flexbeam needs, only those that are missing.
+# Used by ./tests/run.sh and ./validation/run.sh. Nothing else is downloaded.
+set -euo pipefail
+packages=(cmake make g++ libsimbody-dev libeigen3-dev libgtest-dev libbenchmark-dev
+          python3 python3-numpy python3-matplotlib)
+missing=()
+for p in "${packages[@]}"; do
+    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+        missing+=("$p")
+    fi
+done
+if [ ${#missing[@]} -gt 0 ]; then
+    echo "flexbeam: installing missing Debian packages: ${missing[*]}"
+    if [ "$(id -u)" -ne 0 ]; then
+        echo "flexbeam: not root; install them with: sudo apt-get install ${missing[*]}" >&2
+        exit 1
+    fi
+    export DEBIAN_FRONTEND=noninteractive
+    apt-get update -qq
+    apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

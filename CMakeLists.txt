@@ -1,0 +1,28 @@
+cmake_minimum_required(VERSION 3.16)
+project(flexbeam VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FLEXBEAM_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(FLEXBEAM_BUILD_VALIDATION "Build the validation programs" ON)
+option(FLEXBEAM_BUILD_EXAMPLES "Build the examples" ON)
+
+find_package(Simbody REQUIRED CONFIG)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_subdirectory(source)
+if(FLEXBEAM_BUILD_EXAMPLES)
+    add_subdirectory(examples)
+endif()
+if(FLEXBEAM_BUILD_VALIDATION)
+    add_subdirectory(validation)
+endif()
+if(FLEXBEAM_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+endif()

@@ -1,0 +1,38 @@
+add_library(flexbeam
+    flexbeam/BandMatrix.cpp
+    flexbeam/BeamModel.cpp
+    flexbeam/BeamSubsystem.cpp
+    flexbeam/Beam.cpp
+)
+add_library(flexbeam::flexbeam ALIAS flexbeam)
+target_include_directories(flexbeam PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+    $<INSTALL_INTERFACE:include>)
+target_link_libraries(flexbeam PUBLIC SimTKsimbody SimTKmath SimTKcommon Eigen3::Eigen)
+target_compile_options(flexbeam PRIVATE -Wall -Wextra)
+# Debian's Simbody 3.7 libraries are compiled WITHOUT NDEBUG, and SimTK's State
+# internals (CacheEntryInfo) have data members that exist only when NDEBUG is
+# not defined. A translation unit that includes Simbody headers with -DNDEBUG
+# (CMake's default for Release) sees a different class layout and crashes in
+# realizeTopology(). -UNDEBUG is PUBLIC so every consumer of flexbeam::flexbeam
+# (including a user's Release build via find_package(flexbeam)) gets the fix;
+# it comes after CMAKE_CXX_FLAGS_RELEASE on the compile line and so wins.
+target_compile_options(flexbeam PUBLIC -UNDEBUG)
+set_target_properties(flexbeam PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS flexbeam EXPORT flexbeamTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY flexbeam DESTINATION include FILES_MATCHING PATTERN "*.h")
+install(EXPORT flexbeamTargets NAMESPACE flexbeam::
+    DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/flexbeam)
+configure_package_config_file(${CMAKE_CURRENT_SOURCE_DIR}/flexbeamConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/flexbeamConfig.cmake
+    INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/flexbeam)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/flexbeamConfigVersion.cmake
+    VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/flexbeamConfig.cmake
+    ${CMAKE_CURRENT_BINARY_DIR}/flexbeamConfigVersion.cmake
+    DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/flexbeam)

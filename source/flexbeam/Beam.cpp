@@ -1,0 +1,105 @@
+#include "flexbeam/Beam.h"
+
+#include "flexbeam/SimbodyEigen.h"
+#include "flexbeam/detail/BeamSubsystemGuts.h"
+
+#include <stdexcept>
+
+// No 'using namespace SimTK': its catch-all comparison operator templates
+// collide with Eigen's internal enum comparisons.
+using SimTK::Array_;
+using SimTK::DecorativeGeometry;
+using SimTK::DecorativeLine;
+using SimTK::DecorativeSphere;
+using SimTK::ForceSubsystem;
+using SimTK::MobilizedBody;
+using SimTK::MobilizedBodyIndex;
+using SimTK::MultibodySystem;
+using SimTK::Real;
+using SimTK::Rotation;
+using SimTK::SimbodyMatterSubsystem;
+using SimTK::SpatialVec;
+using SimTK::Stage;
+using SimTK::State;
+using SimTK::Subsystem;
+using SimTK::SubsystemIndex;
+using SimTK::System;
+using SimTK::Transform;
+using SimTK::Value;
+using SimTK::Vec2;
+using SimTK::Vec3;
+using SimTK::Vector;
+using SimTK::Vector_;
+
+namespace flexbeam {
+
+Beam::Beam(BeamSubsystem& beams, const MobilizedBody& hub, const Transform& X_BF,
+           const BeamSection& section, const BeamOptions& options)
+    : guts_(&beams.updGuts()), index_(-1) {
+    if (hub.isGround())
+        throw std::invalid_argument(
+            "flexbeam::Beam: the hub must be a moving body, got Ground; clamp the beam to a "
+            "MobilizedBody (Weld it to Ground for a fixed base)");
+    auto model = std::make_shared<const BeamModel>(section, options);
+    index_ = guts_->addBeam({hub.getMobilizedBodyIndex(), X_BF, std::move(model)});
+}
+
+const BeamModel& Beam::getModel() const { return *guts_->beam(index_).model; }
+MobilizedBodyIndex Beam::getHubBodyIndex() const { return guts_->beam(index_).hub; }
+const Transform& Beam::getRootFrameInHub() const { return guts_->beam(index_).X_BF; }
+
+Vector Beam::getQ(const State& s) const { return toSimTK(guts_->q(s, index_)); }
+Vector Beam::getQDot(const State& s) const { return toSimTK(guts_->qd(s, index_)); }
+void Beam::setQ(State& s, const Vector& q) const { guts_->setQ(s, index_, toEigen(q), false); }
+void Beam::setQDot(State& s, const Vector& qd) const {
+    guts_->setQ(s, index_, toEigen(qd), true);
+}
+
+double Beam::getTipDeflection(const State& s) const {
+    return getModel().displacement(guts_->q(s, index_), getModel().length())[1];
+}
+double Beam::getTipAxialDisplacement(const State& s) const {
+    return getModel().displacement(guts_->q(s, index_), getModel().length())[0];
+}
+double Beam::getTipSlope(const State& s) const {
+    return getModel().slope(guts_->q(s, index_), getModel().length());
+}
+
+Vec2 Beam::getDisplacement(const State& s, double x) const {
+    if (!(x >= 0 && x <= getModel().length()))
+        throw std::invalid_argument("flexbeam::Beam::getDisplacement: x must lie in [0, L] = [0, " +
+                                    std::to_string(getModel().length()) + "] m, got " +
+                                    std::to_string(x));
+    const Eigen::Vector2d u = getModel().displacement(guts_->q(s, index_), x);
+    return {u[0], u[1]};
+}
+
+Vec3 Beam::findPointLocationInGround(const State& s, double x) const {
+    const Vec2 u = getDisplacement(s, x);
+    return guts_->X_GF(s, index_) * Vec3(x + u[0], u[1], 0);
+}
+
+FrameMotion Beam::calcRootFrameMotion(const State& s) const {
+    return guts_->frameMotion(s, index_);
+}
+
+double Beam::calcKineticEnergy(const State& s) const {
+    return getModel().kineticEnergy(guts_->q(s, index_), guts_->qd(s, index_),
+                                    guts_->frameMotion(s, index_));
+}
+double Beam::calcStrainEnergy(const State& s) const {
+    return getModel().strainEnergy(guts_->q(s, index_));
+}
+double Beam::calcGravityPotentialEnergy(const State& s) const {
+    return guts_->gravityPotential(s, index_);
+}
+double Beam::calcDissipatedPower(const State& s) const {
+    return getModel()
+        .dissipation(guts_->q(s, index_), guts_->qd(s, index_), guts_->frameMotion(s, index_))
+        .total();
+}
+SpatialVec Beam::calcMomentumAboutGroundOrigin(const State& s) const {
+    return guts_->momentumInGround(s, index_);
+}
+
+} // namespace flexbeam

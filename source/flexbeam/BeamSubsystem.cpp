@@ -1,0 +1,396 @@
+#include "flexbeam/BeamSubsystem.h"
+
+#include "flexbeam/SimbodyEigen.h"
+#include "flexbeam/detail/BeamSubsystemGuts.h"
+
+#include <Eigen/LU>
+#include <sstream>
+#include <stdexcept>
+
+// No 'using namespace SimTK': its catch-all comparison operator templates
+// collide with Eigen's internal enum comparisons.
+using SimTK::Array_;
+using SimTK::DecorativeGeometry;
+using SimTK::DecorativeLine;
+using SimTK::DecorativeSphere;
+using SimTK::ForceSubsystem;
+using SimTK::MobilizedBody;
+using SimTK::MobilizedBodyIndex;
+using SimTK::MultibodySystem;
+using SimTK::Real;
+using SimTK::Rotation;
+using SimTK::SimbodyMatterSubsystem;
+using SimTK::SpatialVec;
+using SimTK::Stage;
+using SimTK::State;
+using SimTK::Subsystem;
+using SimTK::SubsystemIndex;
+using SimTK::System;
+using SimTK::Transform;
+using SimTK::Value;
+using SimTK::Vec2;
+using SimTK::Vec3;
+using SimTK::Vector;
+using SimTK::Vector_;
+
+namespace flexbeam {
+
+namespace {
+Eigen::Matrix3d crossMatrix(const Vec3& c) {
+    Eigen::Matrix3d m;
+    m << 0, -c[2], c[1], c[2], 0, -c[0], -c[1], c[0], 0;
+    return m;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+// BeamSubsystem handle
+//------------------------------------------------------------------------------
+BeamSubsystem::BeamSubsystem(MultibodySystem& system) {
+    adoptSubsystemGuts(new Guts());
+    system.addForceSubsystem(*this); // the system takes ownership of the guts
+}
+
+const BeamSubsystem::Guts& BeamSubsystem::getGuts() const {
+    return dynamic_cast<const Guts&>(getSubsystemGuts());
+}
+BeamSubsystem::Guts& BeamSubsystem::updGuts() { return dynamic_cast<Guts&>(updSubsystemGuts()); }
+
+void BeamSubsystem::setGravity(const Vec3& g) {
+    for (int i = 0; i < 3; ++i)
+        if (!std::isfinite(g[i])) {
+            std::ostringstream os;
+            os << "flexbeam::BeamSubsystem::setGravity: gravity must be finite, got " << g;
+            throw std::invalid_argument(os.str());
+        }
+    updGuts().setGravity(g);
+}
+const Vec3& BeamSubsystem::getGravity() const { return getGuts().gravity(); }
+void BeamSubsystem::setShowDeformedShape(bool show) { updGuts().setShowDeformedShape(show); }
+int BeamSubsystem::getNumBeams() const { return getGuts().numBeams(); }
+int BeamSubsystem::getNumAccelerationCallsPerRealization() const {
+    return getGuts().accelerationCalls();
+}
+
+Real BeamSubsystem::calcKineticEnergy(const State& s) const {
+    const Guts& g = getGuts();
+    Real ke = 0;
+    for (int b = 0; b < g.numBeams(); ++b)
+        ke += g.beam(b).model->kineticEnergy(g.q(s, b), g.qd(s, b), g.frameMotion(s, b));
+    return ke;
+}
+
+Real BeamSubsystem::calcPotentialEnergy(const State& s) const {
+    return getGuts().calcPotentialEnergy(s);
+}
+
+Real BeamSubsystem::calcDissipatedPower(const State& s) const {
+    const Guts& g = getGuts();
+    Real p = 0;
+    for (int b = 0; b < g.numBeams(); ++b)
+        p += g.beam(b).model->dissipation(g.q(s, b), g.qd(s, b), g.frameMotion(s, b)).total();
+    return p;
+}
+
+SpatialVec BeamSubsystem::calcMomentumAboutGroundOrigin(const State& s) const {
+    const Guts& g = getGuts();
+    SpatialVec m(Vec3(0), Vec3(0));
+    for (int b = 0; b < g.numBeams(); ++b) m += g.momentumInGround(s, b);
+    return m;
+}
+
+//------------------------------------------------------------------------------
+// Guts
+//------------------------------------------------------------------------------
+BeamSubsystem::Guts::Guts() : ForceSubsystem::Guts("flexbeam::BeamSubsystem", "0.1.0") {}
+
+int BeamSubsystem::Guts::addBeam(BeamRecord record) {
+    beams_.push_back(std::move(record));
+    invalidateSubsystemTopologyCache();
+    return int(beams_.size()) - 1;
+}
+
+Eigen::VectorXd BeamSubsystem::Guts::q(const State& s, int b) const {
+    const Vector& z = getZ(s);
+    const int n = beams_[b].model->numDofs();
+    Eigen::VectorXd r(n);
+    for (int i = 0; i < n; ++i) r[i] = z[zOffset_[b] + i];
+    return r;
+}
+
+Eigen::VectorXd BeamSubsystem::Guts::qd(const State& s, int b) const {
+    const Vector& z = getZ(s);
+    const int n = beams_[b].model->numDofs();
+    Eigen::VectorXd r(n);
+    for (int i = 0; i < n; ++i) r[i] = z[zOffset_[b] + n + i];
+    return r;
+}
+
+void BeamSubsystem::Guts::setQ(State& s, int b, const Eigen::VectorXd& v, bool rates) const {
+    const int n = beams_[b].model->numDofs();
+    if (v.size() != n) {
+        std::ostringstream os;
+        os << "flexbeam::Beam::" << (rates ? "setQDot" : "setQ") << ": expected " << n
+           << " values (numDofs), got " << v.size();
+        throw std::invalid_argument(os.str());
+    }
+    for (int i = 0; i < n; ++i)
+        if (!std::isfinite(v[i])) {
+            std::ostringstream os;
+            os << "flexbeam::Beam::" << (rates ? "setQDot" : "setQ") << ": entry " << i
+               << " must be finite, got " << v[i];
+            throw std::invalid_argument(os.str());
+        }
+    Vector& z = updZ(s);
+    for (int i = 0; i < n; ++i) z[zOffset_[b] + (rates ? n : 0) + i] = v[i];
+}
+
+Transform BeamSubsystem::Guts::X_GF(const State& s, int b) const {
+    return matter().getMobilizedBody(beams_[b].hub).getBodyTransform(s) * beams_[b].X_BF;
+}
+
+FrameMotion BeamSubsystem::Guts::frameMotion(const State& s, int b) const {
+    const MobilizedBody& mb = matter().getMobilizedBody(beams_[b].hub);
+    const Transform& X_GB = mb.getBodyTransform(s);
+    const SpatialVec& V_GB = mb.getBodyVelocity(s);
+    const Rotation R_GF = X_GB.R() * beams_[b].X_BF.R();
+    const Vec3 p_BF_G = X_GB.R() * beams_[b].X_BF.p();
+    const Vec3 w = V_GB[0];
+    const Vec3 vF = V_GB[1] + w % p_BF_G;
+    FrameMotion V;
+    V.omega = toEigen(~R_GF * w);
+    V.velocity = toEigen(~R_GF * vF);
+    return V;
+}
+
+double BeamSubsystem::Guts::gravityPotential(const State& s, int b) const {
+    if (gravity_ == Vec3(0)) return 0;
+    const BeamModel& m = *beams_[b].model;
+    const Transform X = X_GF(s, b);
+    const Vec3 c_G = X.R() * toSimTK(m.firstMassMoment(q(s, b)));
+    return -dot(gravity_, m.totalMass() * X.p() + c_G);
+}
+
+SpatialVec BeamSubsystem::Guts::momentumInGround(const State& s, int b) const {
+    const BeamModel& m = *beams_[b].model;
+    const Vector6d P = m.spatialMomentum(q(s, b), qd(s, b), frameMotion(s, b));
+    const Transform X = X_GF(s, b);
+    const Vec3 L_G = X.R() * Vec3(P[3], P[4], P[5]);
+    const Vec3 H_G = X.R() * Vec3(P[0], P[1], P[2]) + X.p() % L_G;
+    return {H_G, L_G};
+}
+
+Real BeamSubsystem::Guts::calcPotentialEnergy(const State& s) const {
+    Real pe = 0;
+    for (int b = 0; b < numBeams(); ++b)
+        pe += beams_[b].model->strainEnergy(q(s, b)) + gravityPotential(s, b);
+    return pe;
+}
+
+int BeamSubsystem::Guts::realizeSubsystemTopologyImpl(State& s) const {
+    const System& sys = getSystem();
+    for (SubsystemIndex i(getMySubsystemIndex() + 1); i < sys.getNumSubsystems(); ++i) {
+        const Subsystem& other = sys.getSubsystem(i);
+        if (dynamic_cast<const ForceSubsystem::Guts*>(&other.getSubsystemGuts())) {
+            std::ostringstream os;
+            os << "flexbeam::BeamSubsystem must be the last force subsystem of the system, but "
+                  "force subsystem '"
+               << other.getName() << "' (subsystem " << int(i)
+               << ") was added after it (subsystem " << int(getMySubsystemIndex())
+               << "). Construct the BeamSubsystem after every GeneralForceSubsystem.";
+            throw std::logic_error(os.str());
+        }
+    }
+    zOffset_.clear();
+    hubs_.clear();
+    hubSlot_.clear();
+    int nz = 0;
+    for (const BeamRecord& r : beams_) {
+        if (int(r.hub) >= matter().getNumBodies())
+            throw std::logic_error("flexbeam::BeamSubsystem: a beam's hub body index " +
+                                   std::to_string(int(r.hub)) +
+                                   " is not a body of this system's matter subsystem");
+        zOffset_.push_back(nz);
+        nz += 2 * r.model->numDofs();
+        int slot = -1;
+        for (std::size_t h = 0; h < hubs_.size(); ++h)
+            if (hubs_[h] == r.hub) slot = int(h);
+        if (slot < 0) {
+            slot = int(hubs_.size());
+            hubs_.push_back(r.hub);
+        }
+        hubSlot_.push_back(slot);
+    }
+    if (nz > 0) allocateZ(s, Vector(nz, 0.0));
+    dynamicsCache_ = allocateCacheEntry(s, Stage::Dynamics, new Value<DynamicsCache>());
+    return 0;
+}
+
+int BeamSubsystem::Guts::realizeSubsystemInstanceImpl(const State& s) const {
+    if (beams_.empty()) return 0;
+    for (int b = 0; b < numBeams(); ++b) {
+        const Real mass = matter().getMobilizedBody(beams_[b].hub).getBodyMass(s);
+        if (!(mass > 0)) {
+            std::ostringstream os;
+            os << "flexbeam::Beam " << b << ": its hub body (MobilizedBodyIndex "
+               << int(beams_[b].hub) << ") has mass " << mass
+               << " kg; a hub body must have positive mass in Simbody (the matter mass "
+                  "matrix must be nonsingular)";
+            throw std::logic_error(os.str());
+        }
+    }
+    // Z weights: 1/(unit change). A deflection of deflectionScale, a slope of
+    // deflectionScale/L and rates of those times the first clamped frequency
+    // are equally significant. Setting weights needs a writable State; the
+    // weights only invalidate Stage::Report.
+    Vector& zw = const_cast<State&>(s).updZWeights(getMySubsystemIndex());
+    for (int b = 0; b < numBeams(); ++b) {
+        const BeamModel& m = *beams_[b].model;
+        const double L = m.length();
+        const double delta =
+            std::isnan(m.options().deflectionScale) ? 0.01 * L : m.options().deflectionScale;
+        const double w1 = 3.516 * std::sqrt(m.section().bendingStiffness /
+                                            (m.section().massPerLength * L * L * L * L));
+        const int n = m.numDofs();
+        for (int node = 1; node <= m.numElements(); ++node) {
+            for (BeamModel::Dof d :
+                 {BeamModel::Dof::Axial, BeamModel::Dof::Transverse, BeamModel::Dof::Slope}) {
+                const int i = m.dofIndex(node, d);
+                if (i < 0) continue;
+                const double unit = d == BeamModel::Dof::Slope ? delta / L : delta;
+                zw[zOffset_[b] + i] = 1.0 / unit;
+                zw[zOffset_[b] + n + i] = 1.0 / (unit * w1);
+            }
+        }
+    }
+    return 0;
+}
+
+int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
+    if (beams_.empty()) return 0;
+    const MultibodySystem& mbs = getMultibodySystem();
+    const SimbodyMatterSubsystem& mat = matter();
+    DynamicsCache& cache =
+        Value<DynamicsCache>::updDowncast(updCacheEntry(s, dynamicsCache_)).upd();
+    cache.beams.resize(beams_.size());
+    const int H = int(hubs_.size());
+    const Eigen::Vector3d g_G = toEigen(gravity_);
+
+    // 1. Each beam: W_B = F0_b + Lambda_b A_B on its hub body (Ground frame,
+    //    moment about the body origin).
+    Eigen::VectorXd F0 = Eigen::VectorXd::Zero(6 * H);
+    Eigen::MatrixXd Lam = Eigen::MatrixXd::Zero(6 * H, 6 * H);
+    for (int b = 0; b < numBeams(); ++b) {
+        const BeamRecord& r = beams_[b];
+        const MobilizedBody& mb = mat.getMobilizedBody(r.hub);
+        const Transform& X_GB = mb.getBodyTransform(s);
+        const Vec3 w = mb.getBodyVelocity(s)[0];
+        const Rotation R_GF = X_GB.R() * r.X_BF.R();
+        const Vec3 p_G = X_GB.R() * r.X_BF.p();
+        BeamCache& bc = cache.beams[b];
+        bc.dynamics = r.model->evaluate(q(s, b), qd(s, b), frameMotion(s, b));
+        const Eigen::Matrix3d R_FG = toEigen(R_GF).transpose();
+        bc.Phi.setZero();
+        bc.Phi.block<3, 3>(0, 0) = R_FG;
+        bc.Phi.block<3, 3>(3, 0) = -R_FG * crossMatrix(p_G);
+        bc.Phi.block<3, 3>(3, 3) = R_FG;
+        bc.kappa.head<3>().setZero();
+        bc.kappa.tail<3>() = R_FG * (toEigen(w % (w % p_G)) - g_G);
+        const int h = hubSlot_[b];
+        F0.segment<6>(6 * h) +=
+            bc.Phi.transpose() * (bc.dynamics.W0 + bc.dynamics.Lambda * bc.kappa);
+        Lam.block<6, 6>(6 * h, 6 * h) += bc.Phi.transpose() * bc.dynamics.Lambda * bc.Phi;
+    }
+
+    // 2. The rigid system's affine answer A = A0 + PhiSys F, constraints and
+    //    prescribed motion included.
+    const Vector& mobilityForces = mbs.getMobilityForces(s, Stage::Dynamics);
+    const Vector_<SpatialVec>& bodyForces = mbs.getRigidBodyForces(s, Stage::Dynamics);
+    Vector udot;
+    Vector_<SpatialVec> A_GB;
+    mat.calcAcceleration(s, mobilityForces, bodyForces, udot, A_GB);
+    Eigen::VectorXd A0(6 * H);
+    for (int h = 0; h < H; ++h) A0.segment<6>(6 * h) = toEigen(A_GB[hubs_[h]]);
+    Eigen::MatrixXd PhiSys(6 * H, 6 * H);
+    Vector_<SpatialVec> probe = bodyForces;
+    for (int h = 0; h < H; ++h) {
+        for (int i = 0; i < 6; ++i) {
+            Real& entry = probe[hubs_[h]][i / 3][i % 3];
+            const Real saved = entry;
+            entry += 1.0;
+            mat.calcAcceleration(s, mobilityForces, probe, udot, A_GB);
+            entry = saved;
+            for (int k = 0; k < H; ++k)
+                PhiSys.block<6, 1>(6 * k, 6 * h + i) =
+                    toEigen(A_GB[hubs_[k]]) - A0.segment<6>(6 * k);
+        }
+    }
+
+    // 3. Solve (1 - Lambda PhiSys) F = F0 + Lambda A0 for all hubs at once.
+    const Eigen::MatrixXd S = Eigen::MatrixXd::Identity(6 * H, 6 * H) - Lam * PhiSys;
+    const Eigen::VectorXd F = S.partialPivLu().solve(F0 + Lam * A0);
+    for (int h = 0; h < H; ++h)
+        if (!F.segment<6>(6 * h).allFinite()) {
+            std::ostringstream os;
+            os << "flexbeam::BeamSubsystem: non-finite beam force on hub body "
+               << int(hubs_[h]) << " at t = " << s.getTime()
+               << " s; the integration has blown up (deformation too large for the model?)";
+            throw std::runtime_error(os.str());
+        }
+    Vector_<SpatialVec>& out = mbs.updRigidBodyForces(s, Stage::Dynamics);
+    for (int h = 0; h < H; ++h) out[hubs_[h]] += toSpatialVec(F.segment<6>(6 * h));
+    return 0;
+}
+
+int BeamSubsystem::Guts::realizeSubsystemAccelerationImpl(const State& s) const {
+    if (beams_.empty()) return 0;
+    const DynamicsCache& cache =
+        Value<DynamicsCache>::downcast(getCacheEntry(s, dynamicsCache_)).get();
+    Vector& zdot = updZDot(s);
+    for (int b = 0; b < numBeams(); ++b) {
+        const BeamCache& bc = cache.beams[b];
+        const Vector6d A_B =
+            toEigen(matter().getMobilizedBody(beams_[b].hub).getBodyAcceleration(s));
+        const Eigen::VectorXd qdd = bc.dynamics.accelerations(bc.Phi * A_B + bc.kappa);
+        const Eigen::VectorXd v = qd(s, b);
+        const int n = int(v.size());
+        for (int i = 0; i < n; ++i) {
+            zdot[zOffset_[b] + i] = v[i];
+            zdot[zOffset_[b] + n + i] = qdd[i];
+        }
+    }
+    return 0;
+}
+
+int BeamSubsystem::Guts::calcDecorativeGeometryAndAppendImpl(
+    const State& s, Stage stage, Array_<DecorativeGeometry>& geometry) const {
+    if (!show_ || stage != Stage::Position) return 0;
+    for (int b = 0; b < numBeams(); ++b) {
+        const BeamRecord& r = beams_[b];
+        const BeamModel& m = *r.model;
+        const Eigen::VectorXd qb = q(s, b);
+        const int samples = 4 * m.numElements();
+        Vec3 prev = r.X_BF * Vec3(0);
+        for (int k = 1; k <= samples; ++k) {
+            const double x = m.length() * k / samples;
+            const Eigen::Vector2d u = m.displacement(qb, x);
+            const Vec3 p = r.X_BF * Vec3(x + u[0], u[1], 0);
+            geometry.push_back(DecorativeLine(prev, p)
+                                   .setBodyId(int(r.hub))
+                                   .setColor(Vec3(0.1, 0.3, 0.9))
+                                   .setLineThickness(3));
+            prev = p;
+        }
+        if (m.options().tipMass > 0) {
+            const double xt = m.tipMassPosition();
+            const Eigen::Vector2d u = m.displacement(qb, xt);
+            geometry.push_back(DecorativeSphere(0.02 * m.length())
+                                   .setBodyId(int(r.hub))
+                                   .setTransform(r.X_BF * Vec3(xt + u[0], u[1], 0))
+                                   .setColor(Vec3(0.9, 0.2, 0.1)));
+        }
+    }
+    return 0;
+}
+
+} // namespace flexbeam

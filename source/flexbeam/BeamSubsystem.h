@@ -1,0 +1,73 @@
+#ifndef FLEXBEAM_BEAM_SUBSYSTEM_H
+#define FLEXBEAM_BEAM_SUBSYSTEM_H
+/** @file
+BeamSubsystem: the Simbody force subsystem that owns every flexible beam of a
+MultibodySystem and couples them exactly to the rigid system. */
+
+#include <Simbody.h>
+
+namespace flexbeam {
+
+/** A SimTK::ForceSubsystem holding flexible beams (see flexbeam::Beam).
+
+Each beam's deformation (q, qd) is a block of auxiliary continuous states z
+of this subsystem, integrated by any Simbody integrator together with the
+rigid states. At Stage::Dynamics the subsystem solves, for all beams at once,
+the beams' equations together with the rigid system's response to the beams'
+forces on their hub bodies (DESIGN.md section 2): the beams' spatial forces
+are affine in the hub accelerations, F = F0 + Lambda A, and the rigid system
+answers affinely, A = A0 + Phi F, through
+SimbodyMatterSubsystem::calcAcceleration() (constraints and prescribed
+motion included). The solved F is added to the rigid-body forces, so the
+coupling is exact, not staggered.
+
+Rules:
+- It must be the last force subsystem of the system: construct it after
+  every GeneralForceSubsystem (realizeTopology() throws otherwise), because
+  the coupling needs all other forces to be known.
+- Every hub body needs positive mass in Simbody.
+- Gravity acting on the beams is set here (setGravity()); it is not read from
+  Force::Gravity elements, so give both the same vector.
+
+Potential energy (strain + gravity of the beams) is included in
+MultibodySystem::calcPotentialEnergy(). Kinetic energy is not included in
+MultibodySystem::calcKineticEnergy() (that is the matter subsystem's); use
+calcKineticEnergy() here or Beam::calcKineticEnergy(). */
+class BeamSubsystem : public SimTK::ForceSubsystem {
+public:
+    /** Creates the subsystem and adds it to @p system (which owns it). */
+    explicit BeamSubsystem(SimTK::MultibodySystem& system);
+
+    /** Gravity acting on all beams and tip masses, m/s^2, expressed in Ground.
+    Default zero. Changing it invalidates the topology. */
+    void setGravity(const SimTK::Vec3& gravity);
+    const SimTK::Vec3& getGravity() const;
+
+    /** Enable or disable drawing of the deformed beams (default on). The
+    geometry is only generated when a Visualizer asks for it. */
+    void setShowDeformedShape(bool show);
+
+    int getNumBeams() const;
+
+    /** Sum of the beams' kinetic energies, J (Stage::Velocity). */
+    SimTK::Real calcKineticEnergy(const SimTK::State& state) const;
+    /** Sum of the beams' strain + gravitational potential energies, J. */
+    SimTK::Real calcPotentialEnergy(const SimTK::State& state) const;
+    /** Total power dissipated in all beams, W (Stage::Velocity), >= 0. */
+    SimTK::Real calcDissipatedPower(const SimTK::State& state) const;
+    /** Sum of the beams' spatial momenta about Ground's origin, in Ground
+    (angular; linear). Add SimbodyMatterSubsystem::calcSystemMomentumAboutGroundOrigin()
+    for the total. */
+    SimTK::SpatialVec calcMomentumAboutGroundOrigin(const SimTK::State& state) const;
+
+    /** Number of calls to SimbodyMatterSubsystem::calcAcceleration() made by the
+    most recent Dynamics realization (1 + 6 * number of hub bodies). */
+    int getNumAccelerationCallsPerRealization() const;
+
+    class Guts;
+    const Guts& getGuts() const;
+    Guts& updGuts();
+};
+
+} // namespace flexbeam
+#endif

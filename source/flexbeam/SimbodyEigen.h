@@ -1,0 +1,50 @@
+#ifndef FLEXBEAM_SIMBODY_EIGEN_H
+#define FLEXBEAM_SIMBODY_EIGEN_H
+/** @file
+The one place where SimTK and Eigen types meet: copies between SimTK::Vec3,
+Rotation, SpatialVec, Vector and their Eigen counterparts. SpatialVec maps to
+a 6-vector ordered (angular; linear). */
+
+#include "flexbeam/BeamModel.h"
+
+#include <Eigen/Core>
+#include <SimTKcommon.h>
+
+namespace flexbeam {
+
+inline Eigen::Vector3d toEigen(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
+
+inline SimTK::Vec3 toSimTK(const Eigen::Vector3d& v) { return {v[0], v[1], v[2]}; }
+
+inline Eigen::Matrix3d toEigen(const SimTK::Rotation& R) {
+    const SimTK::Mat33& r = R.asMat33();
+    Eigen::Matrix3d m;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) m(i, j) = r(i, j);
+    return m;
+}
+
+inline Vector6d toEigen(const SimTK::SpatialVec& s) {
+    Vector6d v;
+    v << s[0][0], s[0][1], s[0][2], s[1][0], s[1][1], s[1][2];
+    return v;
+}
+
+inline SimTK::SpatialVec toSpatialVec(const Vector6d& v) {
+    return {SimTK::Vec3(v[0], v[1], v[2]), SimTK::Vec3(v[3], v[4], v[5])};
+}
+
+inline Eigen::VectorXd toEigen(const SimTK::Vector& v) {
+    Eigen::VectorXd e(v.size());
+    for (int i = 0; i < v.size(); ++i) e[i] = v[i];
+    return e;
+}
+
+inline SimTK::Vector toSimTK(const Eigen::VectorXd& e) {
+    SimTK::Vector v(int(e.size()));
+    for (int i = 0; i < int(e.size()); ++i) v[i] = e[i];
+    return v;
+}
+
+} // namespace flexbeam
+#endif

@@ -1,0 +1,82 @@
+#ifndef FLEXBEAM_DETAIL_BEAM_SUBSYSTEM_GUTS_H
+#define FLEXBEAM_DETAIL_BEAM_SUBSYSTEM_GUTS_H
+// Implementation of BeamSubsystem; not part of the public API.
+
+#include "flexbeam/BeamModel.h"
+#include "flexbeam/BeamSubsystem.h"
+
+#include <Simbody.h>
+#include <memory>
+#include <vector>
+
+namespace flexbeam {
+
+class BeamSubsystem::Guts : public SimTK::ForceSubsystem::Guts {
+public:
+    struct BeamRecord {
+        SimTK::MobilizedBodyIndex hub;
+        SimTK::Transform X_BF;
+        std::shared_ptr<const BeamModel> model;
+    };
+    /** Per-beam results of the Dynamics stage, reused at Acceleration. */
+    struct BeamCache {
+        BeamDynamics dynamics;
+        Matrix6d Phi;   // A_F = Phi * A_B + kappa (F frame <- hub body, Ground)
+        Vector6d kappa;
+    };
+    struct DynamicsCache {
+        std::vector<BeamCache> beams;
+    };
+
+    Guts();
+    Guts* cloneImpl() const override { return new Guts(*this); }
+
+    int addBeam(BeamRecord record);
+    const BeamRecord& beam(int i) const { return beams_.at(i); }
+    int numBeams() const { return int(beams_.size()); }
+
+    void setGravity(const SimTK::Vec3& g) {
+        gravity_ = g;
+        invalidateSubsystemTopologyCache();
+    }
+    const SimTK::Vec3& gravity() const { return gravity_; }
+    void setShowDeformedShape(bool b) { show_ = b; }
+    int accelerationCalls() const { return 1 + 6 * int(hubs_.size()); }
+
+    // Per-beam state views.
+    Eigen::VectorXd q(const SimTK::State& s, int b) const;
+    Eigen::VectorXd qd(const SimTK::State& s, int b) const;
+    void setQ(SimTK::State& s, int b, const Eigen::VectorXd& q, bool rates) const;
+    FrameMotion frameMotion(const SimTK::State& s, int b) const;
+    SimTK::Transform X_GF(const SimTK::State& s, int b) const;
+    double gravityPotential(const SimTK::State& s, int b) const;
+    SimTK::SpatialVec momentumInGround(const SimTK::State& s, int b) const;
+
+    SimTK::Real calcPotentialEnergy(const SimTK::State& state) const override;
+
+protected:
+    int realizeSubsystemTopologyImpl(SimTK::State& s) const override;
+    int realizeSubsystemInstanceImpl(const SimTK::State& s) const override;
+    int realizeSubsystemDynamicsImpl(const SimTK::State& s) const override;
+    int realizeSubsystemAccelerationImpl(const SimTK::State& s) const override;
+    int calcDecorativeGeometryAndAppendImpl(
+        const SimTK::State& s, SimTK::Stage stage,
+        SimTK::Array_<SimTK::DecorativeGeometry>& geometry) const override;
+
+private:
+    std::vector<BeamRecord> beams_;
+    SimTK::Vec3 gravity_{0, 0, 0};
+    bool show_ = true;
+    // Topology cache.
+    mutable std::vector<int> zOffset_; // start of each beam's z block in this subsystem
+    mutable std::vector<SimTK::MobilizedBodyIndex> hubs_; // distinct hub bodies
+    mutable std::vector<int> hubSlot_; // beam -> index into hubs_
+    mutable SimTK::CacheEntryIndex dynamicsCache_;
+
+    const SimTK::SimbodyMatterSubsystem& matter() const {
+        return getMultibodySystem().getMatterSubsystem();
+    }
+};
+
+} // namespace flexbeam
+#endif
