@@ -1,1 +1,15 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+function(flexbeam_test name)
+    add_executable(${name} ${name}.cpp)
+    target_link_libraries(${name} PRIVATE flexbeam::flexbeam GTest::gtest_main)
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900)
+endfunction()
+
+flexbeam_test(test_band_matrix)
+flexbeam_test(test_element_integrals)
+flexbeam_test(test_statics_modes)
+flexbeam_test(test_rotating_beam)
+flexbeam_test(test_lagrange_consistency)

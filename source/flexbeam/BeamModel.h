@@ -34,6 +34,7 @@ columns (alpha_z, a_x, a_y). Evaluation costs O(n). */
 #include "flexbeam/BandMatrix.h"
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <functional>
 #include <limits>
 #include <string>

@@ -1,0 +1,83 @@
+#ifndef FLEXBEAM_TESTS_TEST_SUPPORT_H
+#define FLEXBEAM_TESTS_TEST_SUPPORT_H
+// Shared helpers for the flexbeam tests: the paper's parameter sets, small
+// Simbody hub-beam models and a fixed-step RK4 for independent integrations.
+
+#include "flexbeam/flexbeam.h"
+#include "flexbeam/SimbodyEigen.h"
+
+#include <Eigen/Core>
+#include <functional>
+#include <memory>
+
+namespace flexbeam::test {
+
+// Table 1 of the paper (Example 4.2): aluminium beam, L = 1.8 m.
+inline BeamSection example2Section() {
+    BeamSection s;
+    s.massPerLength = 0.69167;
+    s.axialStiffness = 6.8952e10 * 0.00025;
+    s.bendingStiffness = 6.8952e10 * 1.3021e-10;
+    return s;
+}
+
+// Example 4.1 (Yigit et al.): L = 0.5 m.
+inline BeamSection example1Section() {
+    BeamSection s;
+    s.massPerLength = 0.0858;
+    s.axialStiffness = 1.0e5; // not given by the paper; used only with axial DOFs
+    s.bendingStiffness = 5.50;
+    return s;
+}
+
+// Classical RK4 on y' = f(t, y) from t0 to t1 with n steps.
+inline Eigen::VectorXd rk4(const std::function<Eigen::VectorXd(double, const Eigen::VectorXd&)>& f,
+                           Eigen::VectorXd y, double t0, double t1, int n) {
+    const double h = (t1 - t0) / n;
+    double t = t0;
+    for (int i = 0; i < n; ++i) {
+        const Eigen::VectorXd k1 = f(t, y);
+        const Eigen::VectorXd k2 = f(t + h / 2, y + h / 2 * k1);
+        const Eigen::VectorXd k3 = f(t + h / 2, y + h / 2 * k2);
+        const Eigen::VectorXd k4 = f(t + h, y + h * k3);
+        y += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+        t += h;
+    }
+    return y;
+}
+
+// A hub on a Pin about Ground's z axis carrying one beam at radius rA.
+struct PinnedHubModel {
+    SimTK::MultibodySystem system;
+    SimTK::SimbodyMatterSubsystem matter{system};
+    SimTK::GeneralForceSubsystem forces{system};
+    BeamSubsystem beams{system};
+    SimTK::MobilizedBody::Pin hub;
+    std::unique_ptr<Beam> beam;
+
+    PinnedHubModel(double hubInertia, double rA, const BeamSection& section,
+                   const BeamOptions& options) {
+        // Hub inertia about z = hubInertia; x, y chosen to satisfy the
+        // triangle inequality (they play no role for a pin about z).
+        SimTK::Body::Rigid body(SimTK::MassProperties(
+            1.0, SimTK::Vec3(0),
+            SimTK::Inertia(hubInertia / 2 + 1e-3, hubInertia / 2 + 1e-3, hubInertia)));
+        hub = SimTK::MobilizedBody::Pin(matter.Ground(), SimTK::Transform(), body,
+                                        SimTK::Transform());
+        beam = std::make_unique<Beam>(beams, hub, SimTK::Transform(SimTK::Vec3(rA, 0, 0)),
+                                      section, options);
+    }
+    double totalEnergy(const SimTK::State& s) const {
+        system.realize(s, SimTK::Stage::Dynamics);
+        return system.calcKineticEnergy(s) + beams.calcKineticEnergy(s) +
+               system.calcPotentialEnergy(s);
+    }
+    SimTK::SpatialVec totalMomentum(const SimTK::State& s) const {
+        system.realize(s, SimTK::Stage::Velocity);
+        return matter.calcSystemMomentumAboutGroundOrigin(s) +
+               beams.calcMomentumAboutGroundOrigin(s);
+    }
+};
+
+} // namespace flexbeam::test
+#endif

@@ -1,0 +1,301 @@
+// Every term of the equations for arbitrary 3-D frame motion, established
+// without the Newton-Euler derivation used by the production code:
+//  - the second-order kinetic energy T2 is the expansion of the exact one
+//    (direct quadrature of 1/2 int rho |v_P|^2 with the deformation field of
+//    eqs (10)-(14)): the difference is O(eps^3);
+//  - the generalized momenta are the derivatives of T2 (finite differences);
+//  - the q equations are Lagrange's, d/dt dT2/dqd - dT2/dq = -K q, and the
+//    hub reaction is the Euler-Poincare rate of change of the momentum,
+//    both by finite differences along a trajectory;
+//  - quadratic drag at q = 0 reduces to the paper's matrices (42)-(45).
+#include "TestSupport.h"
+
+#include <gtest/gtest.h>
+
+using namespace flexbeam;
+
+namespace {
+
+struct Case {
+    DeformationModel model;
+    bool axial;
+    double tipMass, tipPosition, tipInertia;
+};
+
+BeamModel makeModel(const Case& c) {
+    BeamOptions o;
+    o.length = 1.2;
+    o.elementLengths = {0.2, 0.35, 0.25, 0.4};
+    o.model = c.model;
+    o.axialDofs = c.axial;
+    o.tipMass = c.tipMass;
+    o.tipMassPosition = c.tipPosition;
+    o.tipRotaryInertia = c.tipInertia;
+    BeamSection s;
+    s.massPerLength = 0.7;
+    s.axialStiffness = 2.0e3;
+    s.bendingStiffness = 9.0;
+    return BeamModel(s, o);
+}
+
+const double gxs[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
+                       0.9061798459386640};
+const double gws[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
+                       0.4786286704993665, 0.2369268850561891};
+
+// Exact kinetic energy of the field p = (x + w1 + w_c, w2, 0) (no truncation).
+double exactKineticEnergy(const BeamModel& m, const Eigen::VectorXd& q,
+                          const Eigen::VectorXd& qd, const FrameMotion& V) {
+    const bool ccm = m.options().model == DeformationModel::CCM;
+    const double rho = m.section().massPerLength;
+    auto fieldAt = [&](double x, double wc, double wcd) {
+        const ElementShape s = m.shapeAt(x);
+        double w1 = 0, w1d = 0, w2 = 0, w2d = 0;
+        for (int k = 0; k < 2; ++k)
+            if (s.idx1[k] >= 0) {
+                w1 += s.n1[k] * q[s.idx1[k]];
+                w1d += s.n1[k] * qd[s.idx1[k]];
+            }
+        for (int k = 0; k < 4; ++k)
+            if (s.idx2[k] >= 0) {
+                w2 += s.n2[k] * q[s.idx2[k]];
+                w2d += s.n2[k] * qd[s.idx2[k]];
+            }
+        const Eigen::Vector3d p(x + w1 + wc, w2, 0), pd(w1d + wcd, w2d, 0);
+        return Eigen::Vector3d(V.velocity + V.omega.cross(p) + pd);
+    };
+    auto slopes = [&](double x) {
+        const ElementShape s = m.shapeAt(x);
+        double a = 0, b = 0;
+        for (int k = 0; k < 4; ++k)
+            if (s.idx2[k] >= 0) {
+                a += s.dn2[k] * q[s.idx2[k]];
+                b += s.dn2[k] * qd[s.idx2[k]];
+            }
+        return std::pair<double, double>(a, b);
+    };
+    // w_c(x) and its rate, integrated exactly (Gauss) from 0 to x.
+    auto foreshortening = [&](double x) {
+        double wc = 0, wcd = 0;
+        if (!ccm) return std::pair<double, double>(0, 0);
+        const auto& nodes = m.nodes();
+        for (std::size_t e = 0; e + 1 < nodes.size() && nodes[e] < x; ++e) {
+            const double a = nodes[e], b = std::min(nodes[e + 1], x), h = (b - a) / 2;
+            for (int g = 0; g < 5; ++g) {
+                const auto [sl, sld] = slopes(a + h * (1 + gxs[g]));
+                wc -= 0.5 * h * gws[g] * sl * sl;
+                wcd -= h * gws[g] * sl * sld;
+            }
+        }
+        return std::pair<double, double>(wc, wcd);
+    };
+    double T = 0;
+    const auto& nodes = m.nodes();
+    for (std::size_t e = 0; e + 1 < nodes.size(); ++e) {
+        // 8 sub-intervals of 5 Gauss points: converged far below the O(eps^3)
+        // differences this test looks at.
+        for (int sub = 0; sub < 8; ++sub) {
+            const double a = nodes[e] + (nodes[e + 1] - nodes[e]) * sub / 8.0;
+            const double b = nodes[e] + (nodes[e + 1] - nodes[e]) * (sub + 1) / 8.0;
+            const double h = (b - a) / 2;
+            for (int g = 0; g < 5; ++g) {
+                const double x = a + h * (1 + gxs[g]);
+                const auto [wc, wcd] = foreshortening(x);
+                T += 0.5 * rho * h * gws[g] * fieldAt(x, wc, wcd).squaredNorm();
+            }
+        }
+    }
+    if (m.options().tipMass > 0) {
+        const auto [wc, wcd] = foreshortening(m.tipMassPosition());
+        T += 0.5 * m.options().tipMass * fieldAt(m.tipMassPosition(), wc, wcd).squaredNorm();
+    }
+    if (m.options().tipRotaryInertia > 0) {
+        const double psid = m.slope(qd, m.tipMassPosition());
+        T += 0.5 * m.options().tipRotaryInertia * std::pow(V.omega.z() + psid, 2);
+    }
+    return T;
+}
+
+Eigen::VectorXd randomVector(int n, double scale, unsigned seed) {
+    std::srand(seed);
+    return scale * Eigen::VectorXd::Random(n);
+}
+
+FrameMotion someMotion() {
+    FrameMotion V;
+    V.omega = Eigen::Vector3d(0.7, -1.1, 2.3);
+    V.velocity = Eigen::Vector3d(0.4, -0.2, 0.3);
+    return V;
+}
+
+class Consistency : public ::testing::TestWithParam<Case> {};
+
+} // namespace
+
+TEST_P(Consistency, SecondOrderKineticEnergyIsTheExpansionOfTheExactOne) {
+    const BeamModel m = makeModel(GetParam());
+    const int n = m.numDofs();
+    const Eigen::VectorXd q = randomVector(n, 0.2, 1), qd = randomVector(n, 0.5, 2);
+    const FrameMotion V = someMotion();
+    double previous = 0;
+    for (double eps : {0.04, 0.02, 0.01}) {
+        const double t2 = m.kineticEnergy(eps * q, eps * qd, V);
+        const double te = exactKineticEnergy(m, eps * q, eps * qd, V);
+        const double diff = std::abs(t2 - te);
+        if (previous > 0) {
+            // Third order: halving eps divides the difference by ~8 (2^3; the
+            // quartic terms are negligible at these amplitudes). The TLM's
+            // field is linear, so its energy is exactly quadratic.
+            if (GetParam().model == DeformationModel::CCM) {
+                EXPECT_GT(previous / diff, 7.0) << "eps = " << eps;
+                EXPECT_LT(previous / diff, 9.0) << "eps = " << eps;
+            } else {
+                EXPECT_LT(diff, 1e-12 * te);
+            }
+        }
+        previous = diff;
+    }
+    // At zero deformation both are the rigid-body energy.
+    const Eigen::VectorXd z = Eigen::VectorXd::Zero(n);
+    EXPECT_NEAR(m.kineticEnergy(z, z, V), exactKineticEnergy(m, z, z, V), 1e-12);
+}
+
+TEST_P(Consistency, MomentaAreDerivativesOfTheKineticEnergy) {
+    const BeamModel m = makeModel(GetParam());
+    const int n = m.numDofs();
+    const Eigen::VectorXd q = randomVector(n, 0.05, 3), qd = randomVector(n, 0.3, 4);
+    const FrameMotion V = someMotion();
+    const auto [pq, P] = m.momentum(m.inertia(), q, qd, V);
+    const double h = 1e-6;
+    for (int j = 0; j < n; ++j) {
+        Eigen::VectorXd a = qd, b = qd;
+        a[j] += h;
+        b[j] -= h;
+        const double fd = (m.kineticEnergy(q, a, V) - m.kineticEnergy(q, b, V)) / (2 * h);
+        EXPECT_NEAR(pq[j], fd, 1e-7 * (1 + std::abs(fd)));
+    }
+    for (int j = 0; j < 6; ++j) {
+        FrameMotion a = V, b = V;
+        (j < 3 ? a.omega[j] : a.velocity[j - 3]) += h;
+        (j < 3 ? b.omega[j] : b.velocity[j - 3]) -= h;
+        const double fd = (m.kineticEnergy(q, qd, a) - m.kineticEnergy(q, qd, b)) / (2 * h);
+        EXPECT_NEAR(P[j], fd, 1e-7 * (1 + std::abs(fd)));
+    }
+}
+
+TEST_P(Consistency, EquationsAreLagrangeAndEulerPoincareOfTheSecondOrderEnergy) {
+    const BeamModel m = makeModel(GetParam());
+    const int n = m.numDofs();
+    const Eigen::VectorXd q = randomVector(n, 0.05, 5), qd = randomVector(n, 0.3, 6);
+    const Eigen::VectorXd qdd = randomVector(n, 2.0, 7);
+    const FrameMotion V = someMotion();
+    const Eigen::Vector3d alpha(0.5, 0.8, -1.2), a(0.3, -0.6, 0.9);
+    Vector6d A;
+    A << alpha, a; // no gravity
+    // Rate of change of V's components in F: (alpha, a - omega x v).
+    FrameMotion Vdot;
+    Vdot.omega = alpha;
+    Vdot.velocity = a - V.omega.cross(V.velocity);
+
+    auto along = [&](double e) {
+        FrameMotion Ve;
+        Ve.omega = V.omega + e * Vdot.omega;
+        Ve.velocity = V.velocity + e * Vdot.velocity;
+        return m.momentum(m.inertia(), q + e * qd + 0.5 * e * e * qdd, qd + e * qdd, Ve);
+    };
+    const double e = 1e-4;
+    const auto [pqp, Pp] = along(e);
+    const auto [pqm, Pm] = along(-e);
+    const Eigen::VectorXd dpq = (pqp - pqm) / (2 * e);
+    const Vector6d dP = (Pp - Pm) / (2 * e);
+    Eigen::VectorXd dTdq(n);
+    const double h = 1e-6;
+    for (int j = 0; j < n; ++j) {
+        Eigen::VectorXd qa = q, qb = q;
+        qa[j] += h;
+        qb[j] -= h;
+        dTdq[j] = (m.kineticEnergy(qa, qd, V) - m.kineticEnergy(qb, qd, V)) / (2 * h);
+    }
+    const BeamDynamics d = m.evaluate(q, qd, V);
+    const Eigen::VectorXd qddModel = d.accelerations(A);
+    // q equations: d/dt dT/dqd - dT/dq = M (qdd - qdd(A)) - K q.
+    const Eigen::VectorXd lhs = dpq - dTdq;
+    const Eigen::VectorXd rhs = m.mass() * Eigen::VectorXd(qdd - qddModel) - m.stiffness() * q;
+    EXPECT_LT((lhs - rhs).norm(), 1e-6 * (1 + rhs.norm())) << "lhs " << lhs.transpose()
+                                                           << "\nrhs " << rhs.transpose();
+    // Hub: dH/dt + w x H + v x P = -W, dP/dt + w x P = -F, with qdd arbitrary.
+    const auto [pq0, P0] = m.momentum(m.inertia(), q, qd, V);
+    const Eigen::Vector3d H = P0.head<3>(), L = P0.tail<3>();
+    Vector6d reaction;
+    reaction.head<3>() = dP.head<3>() + V.omega.cross(H) + V.velocity.cross(L);
+    reaction.tail<3>() = dP.tail<3>() + V.omega.cross(L);
+    const InertiaAtQ it = m.inertiaAt(m.inertia(), q);
+    Vector6d expected = -(d.W0 + d.Lambda * A);
+    expected[2] += it.eAz.dot(qdd - qddModel);
+    expected[3] += it.eAx.dot(qdd - qddModel);
+    expected[4] += it.eAy.dot(qdd - qddModel);
+    EXPECT_LT((reaction - expected).norm(), 1e-6 * (1 + expected.norm()))
+        << "reaction " << reaction.transpose() << "\nexpected " << expected.transpose();
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Models, Consistency,
+    ::testing::Values(Case{DeformationModel::CCM, false, 0, std::nan(""), 0},
+                      Case{DeformationModel::CCM, true, 0, std::nan(""), 0},
+                      Case{DeformationModel::CCM, true, 0.3, 0.9, 0.002},
+                      Case{DeformationModel::CCM, false, 0.3, 1.2, 0.002},
+                      Case{DeformationModel::TLM, false, 0.3, 1.2, 0},
+                      Case{DeformationModel::TLM, true, 0.3, 0.9, 0.002}));
+
+TEST(QuadraticDrag, AtZeroDeformationMatchesPaperMatrices42To45) {
+    // Planar spin theta_dot about the hub axis, F at radius rA, no axial DOFs:
+    // generalized drag forces -(beta2 |theta_dot| / rho) [Cb1 Cb2; Cb3 Cb4].
+    BeamOptions o;
+    o.length = 1.8;
+    o.numElements = 5;
+    o.quadraticDrag = 0.7;
+    const BeamSection s = test::example2Section();
+    const BeamModel drag(s, o);
+    o.quadraticDrag = 0;
+    const BeamModel none(s, o);
+    const int n = drag.numDofs();
+    const double rA = 0.121, td = -2.3, rho = s.massPerLength;
+    const Eigen::VectorXd q = Eigen::VectorXd::Zero(n), qd = randomVector(n, 0.4, 9);
+    FrameMotion V;
+    V.omega = Eigen::Vector3d(0, 0, td);
+    V.velocity = Eigen::Vector3d(0, td * rA, 0);
+    const BeamDynamics dd = drag.evaluate(q, qd, V), d0 = none.evaluate(q, qd, V);
+    const Eigen::VectorXd Qq = drag.mass() * Eigen::VectorXd(dd.qdd0 - d0.qdd0);
+    const InertiaAtQ it = drag.inertiaAt(drag.inertia(), q);
+    Vector6d W = dd.W0 - d0.W0;
+    W[2] += it.eAz.dot(dd.qdd0 - d0.qdd0);
+    W[3] += it.eAx.dot(dd.qdd0 - d0.qdd0);
+    W[4] += it.eAy.dot(dd.qdd0 - d0.qdd0);
+    const double Qtheta = W[2] + rA * W[4]; // moment about the hub axis
+
+    // Paper's matrices by independent quadrature (eqs 43-45).
+    const double L = 1.8;
+    const double cb1 = rho * (std::pow(rA + L, 4) - std::pow(rA, 4)) / 4;
+    Eigen::VectorXd cb2 = Eigen::VectorXd::Zero(n);
+    Eigen::MatrixXd cb4 = rA * drag.mass().toDense();
+    const auto& nodes = drag.nodes();
+    for (std::size_t e = 0; e + 1 < nodes.size(); ++e) {
+        const double a = nodes[e], h = (nodes[e + 1] - a) / 2;
+        for (int g = 0; g < 5; ++g) {
+            const double x = a + h * (1 + gxs[g]), w = h * gws[g];
+            const ElementShape sh = drag.shapeAt(x);
+            for (int i = 0; i < 4; ++i) {
+                if (sh.idx2[i] < 0) continue;
+                cb2[sh.idx2[i]] += w * rho * (rA + x) * (rA + x) * sh.n2[i];
+                for (int j = 0; j < 4; ++j)
+                    if (sh.idx2[j] >= 0)
+                        cb4(sh.idx2[i], sh.idx2[j]) += w * rho * x * sh.n2[i] * sh.n2[j];
+            }
+        }
+    }
+    const double c = 0.7 * std::abs(td) / rho;
+    const double QthetaPaper = -c * (cb1 * td + cb2.dot(qd));
+    const Eigen::VectorXd QqPaper = -c * (cb2 * td + cb4 * qd);
+    EXPECT_NEAR(Qtheta, QthetaPaper, 1e-10 * std::abs(QthetaPaper));
+    EXPECT_LT((Qq - QqPaper).norm(), 1e-10 * QqPaper.norm());
+}
