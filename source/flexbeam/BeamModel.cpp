@@ -140,6 +140,10 @@ BeamModel::BeamModel(const BeamSection& section, const BeamOptions& options)
     inertia_ = assembleMoments([rho](double) { return rho; }, tip, options.tipRotaryInertia);
     if (options.linearDrag > 0)
         unitLine_ = assembleMoments([](double) { return 1.0; }, {}, 0.0);
+    if (options.rayleighMass > 0)
+        beamMass_ = options.tipMass > 0 || options.tipRotaryInertia > 0
+                        ? assembleMoments([rho](double) { return rho; }, {}, 0.0).mass_qq
+                        : inertia_.mass_qq;
 
     const int n = numDofs(), kd = 2 * dofsPerNode() - 1;
     stiffness_ = BandMatrix(n, kd);
@@ -351,7 +355,7 @@ BeamDynamics BeamModel::evaluate(const Eigen::VectorXd& q, const Eigen::VectorXd
                         wx * wy * (it.m12q + it.m21q) + sxz * m22q - 2 * wz * gqd -
                         sxy * it.d1q; // = -(centrifugal, Coriolis, geometric) terms
     f -= stiffness_ * q;
-    if (o.rayleighMass > 0) f -= o.rayleighMass * (mm.mass_qq * qd);
+    if (o.rayleighMass > 0) f -= o.rayleighMass * (beamMass_ * qd);
     if (o.rayleighStiffness > 0) f -= o.rayleighStiffness * (stiffness_ * qd);
 
     Vector6d W = Vector6d::Zero(); // applied (drag) force on the hub
@@ -430,7 +434,7 @@ Eigen::Vector3d BeamModel::firstMassMoment(const Eigen::VectorXd& q) const {
 DissipationBreakdown BeamModel::dissipation(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                             const FrameMotion& V) const {
     DissipationBreakdown d;
-    if (options_.rayleighMass > 0) d.rayleigh += options_.rayleighMass * mass().bilinear(qd, qd);
+    if (options_.rayleighMass > 0) d.rayleigh += options_.rayleighMass * beamMass_.bilinear(qd, qd);
     if (options_.rayleighStiffness > 0)
         d.rayleigh += options_.rayleighStiffness * stiffness_.bilinear(qd, qd);
     if (options_.linearDrag > 0) {

@@ -87,7 +87,9 @@ struct BeamOptions {
     /** Rotary inertia of the tip body about F's z axis, kg m^2, >= 0; it turns
     with the slope psi(L_t). (The paper neglects it.) */
     double tipRotaryInertia = 0;
-    /** Rayleigh mass-proportional damping b1, 1/s, >= 0 (eq. 35). */
+    /** Rayleigh mass-proportional damping b1, 1/s, >= 0 (eq. 35). As in the
+    paper it multiplies the beam's own consistent mass matrix (eq. 19), not
+    the tip mass. */
     double rayleighMass = 0;
     /** Rayleigh stiffness-proportional damping b2, s, >= 0 (eq. 35). */
     double rayleighStiffness = 0;
@@ -229,6 +231,9 @@ public:
     /** Mass matrix M = M_qq (eqs 19, A.3 and the rotary term), banded SPD. */
     const BandMatrix& mass() const { return inertia_.mass_qq; }
     const BandCholesky& massFactor() const { return massFactor_; }
+    /** The beam's own consistent mass matrix (eq. 19, no tip mass); assembled
+    only when Rayleigh b1 > 0 (empty otherwise). */
+    const BandMatrix& beamMass() const { return beamMass_; }
 
     /** Assembles the moments of an arbitrary distribution: line density
     @p lineDensity(x) (may be empty: none) plus @p points. Exact for
@@ -294,6 +299,7 @@ private:
     MassMoments unitLine_;
     BandMatrix stiffness_;
     BandCholesky massFactor_;
+    BandMatrix beamMass_; // rho-only mass matrix, for Rayleigh b1 (eq. 35)
 
     int elementOf(double x) const;
     void addQuadraticDrag(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
