@@ -1,0 +1,266 @@
+// Ladder step 4: a small dense implementation of the paper's matrix
+// equations (18)-(46), (A.1)-(A.7) for the hub-beam system in the
+// generalized coordinates (theta, q), written here from the printed formulas
+// (with the sign of the q^T G term of eq. 26 corrected, DESIGN.md), and
+// independent of the production code path: own shape functions, dense
+// S(i, xbar) of eq. (15), dense D0, D1 of eq. (22), own RK4. It must agree
+// with the Simbody subsystem on a pinned hub to integrator accuracy.
+#include "TestSupport.h"
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+using namespace flexbeam;
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+namespace {
+
+struct PaperSystem {
+    // Parameters.
+    double rho, EA, EI, L, JH, rA, mt, b1, b2, beta1;
+    int ne;
+    bool axial;
+    std::function<double(double)> torque;
+    // Dense global operators.
+    int n = 0;
+    double J = 0;
+    MatrixXd M, K, R, D0, D1, St, N1tN1, N2tN2, N1tN2;
+    VectorXd U01, U02, U11, U12, N1t, N2t;
+
+    int dpn() const { return axial ? 3 : 2; }
+    // Global DOF of node k (0..ne), local d in {0: axial, 1: w, 2: psi}; -1 clamped.
+    int dof(int k, int d) const {
+        if (k == 0) return -1;
+        if (!axial && d == 0) return -1;
+        return (k - 1) * dpn() + (axial ? d : d - 1);
+    }
+    // Row vectors N1(x), N2(x), N2'(x) on element e at local coordinate xbar.
+    void shapes(int e, double xbar, VectorXd& n1, VectorXd& n2, VectorXd& d2) const {
+        const double l = L / ne, t = xbar / l;
+        n1 = n2 = d2 = VectorXd::Zero(n);
+        const double h[4] = {1 - 3 * t * t + 2 * t * t * t, l * (t - 2 * t * t + t * t * t),
+                             3 * t * t - 2 * t * t * t, l * (t * t * t - t * t)};
+        const double dh[4] = {(-6 * t + 6 * t * t) / l, 1 - 4 * t + 3 * t * t,
+                              (6 * t - 6 * t * t) / l, 3 * t * t - 2 * t};
+        const int idx[4] = {dof(e, 1), dof(e, 2), dof(e + 1, 1), dof(e + 1, 2)};
+        for (int k = 0; k < 4; ++k)
+            if (idx[k] >= 0) {
+                n2[idx[k]] += h[k];
+                d2[idx[k]] += dh[k];
+            }
+        if (dof(e, 0) >= 0) n1[dof(e, 0)] += 1 - t;
+        if (dof(e + 1, 0) >= 0) n1[dof(e + 1, 0)] += t;
+    }
+    // Second derivatives for K.
+    void curvatures(int e, double xbar, VectorXd& c2, VectorXd& a1) const {
+        const double l = L / ne, t = xbar / l;
+        c2 = a1 = VectorXd::Zero(n);
+        const double ddh[4] = {(-6 + 12 * t) / (l * l), (-4 + 6 * t) / l, (6 - 12 * t) / (l * l),
+                               (6 * t - 2) / l};
+        const int idx[4] = {dof(e, 1), dof(e, 2), dof(e + 1, 1), dof(e + 1, 2)};
+        for (int k = 0; k < 4; ++k)
+            if (idx[k] >= 0) c2[idx[k]] += ddh[k];
+        if (dof(e, 0) >= 0) a1[dof(e, 0)] -= 1 / l;
+        if (dof(e + 1, 0) >= 0) a1[dof(e + 1, 0)] += 1 / l;
+    }
+    // Eq. (15), dense.
+    MatrixXd S(int i, double xbar) const {
+        MatrixXd s = MatrixXd::Zero(n, n);
+        const double l = L / ne;
+        auto gram = [&](int e, double upTo) {
+            // 6-point composite Simpson is not exact; use 4-point Gauss on [0, upTo].
+            const double gx[4] = {0.0694318442029737, 0.3300094782075719, 0.6699905217924281,
+                                  0.9305681557970263};
+            const double gw[4] = {0.1739274225687269, 0.3260725774312731, 0.3260725774312731,
+                                  0.1739274225687269};
+            for (int g = 0; g < 4; ++g) {
+                VectorXd n1, n2, d2;
+                shapes(e, gx[g] * upTo, n1, n2, d2);
+                s += gw[g] * upTo * d2 * d2.transpose();
+            }
+        };
+        gram(i, xbar);
+        for (int j = 0; j < i; ++j) gram(j, l);
+        return s;
+    }
+    void build() {
+        n = ne * dpn();
+        const double l = L / ne;
+        M = K = R = D0 = D1 = MatrixXd::Zero(n, n);
+        U01 = U02 = U11 = U12 = VectorXd::Zero(n);
+        J = rho * (std::pow(rA + L, 3) - std::pow(rA, 3)) / 3; // eq. (18) summed
+        const double gx[6] = {0.0337652428984240, 0.1693953067668677, 0.3806904069584015,
+                              0.6193095930415985, 0.8306046932331323, 0.9662347571015760};
+        const double gw[6] = {0.0856622461895852, 0.1803807865240693, 0.2339569672863455,
+                              0.2339569672863455, 0.1803807865240693, 0.0856622461895852};
+        for (int i = 0; i < ne; ++i) {
+            const double xi = i * l;
+            for (int g = 0; g < 6; ++g) {
+                const double xb = gx[g] * l, w = gw[g] * l;
+                VectorXd n1, n2, d2, c2, a1;
+                shapes(i, xb, n1, n2, d2);
+                curvatures(i, xb, c2, a1);
+                M += w * rho * (n1 * n1.transpose() + n2 * n2.transpose()); // (19)
+                K += w * (EA * a1 * a1.transpose() + EI * c2 * c2.transpose()); // (20)
+                U01 += w * rho * n1; // (21)
+                U02 += w * rho * n2;
+                U11 += w * rho * (xi + xb) * n1;
+                U12 += w * rho * (xi + xb) * n2;
+                const MatrixXd s = S(i, xb);
+                D0 += w * rho * s; // (22)
+                D1 += w * rho * (xi + xb) * s;
+                R += w * rho * n1 * n2.transpose(); // (23)
+            }
+        }
+        VectorXd d2;
+        shapes(ne - 1, l, N1t, N2t, d2); // tip mass at L_t = L, gamma = l
+        St = S(ne - 1, l);
+        N1tN1 = N1t * N1t.transpose();
+        N2tN2 = N2t * N2t.transpose();
+        N1tN2 = N1t * N2t.transpose();
+    }
+    // y = (theta, thetadot, q, qd).
+    VectorXd rhs(double t, const VectorXd& y) const {
+        const double td = y[1];
+        const VectorXd q = y.segment(2, n), qd = y.segment(2 + n, n);
+        const double rL = rA + L; // r_A + L_t
+        const MatrixXd G = R.transpose() - R; // (23)
+        const MatrixXd Gt = mt * (N1tN2.transpose() - N1tN2); // (A.5)
+        // Beam element terms (25)-(29), and the beam-only mass blocks used by
+        // the drag matrix (39).
+        const double Mtt_b = J + q.dot(M * q) + 2 * (rA * U01 + U11).dot(q) -
+                             q.dot((rA * D0 + D1) * q); // (25)
+        const VectorXd Mtq_b = rA * U02 + U12 + (R - R.transpose()).transpose() * q; // (26) fixed
+        const double Mtt = JH + Mtt_b +
+                           mt * (rL * rL + q.dot(N1tN1 * q) + q.dot(N2tN2 * q) +
+                                 2 * rL * N1t.dot(q) - rL * q.dot(St * q)); // (34), (A.1)
+        const VectorXd Mtq =
+            Mtq_b + mt * (rL * N2t + (N1tN2 - N1tN2.transpose()).transpose() * q); // (A.2)
+        const MatrixXd Mqq = M + mt * (N1tN1 + N2tN2); // (26), (A.3)
+        const MatrixXd Kqq = K - td * td * M + td * td * (rA * D0 + D1) -
+                             mt * td * td * (N1tN1 + N2tN2) + mt * td * td * rL * St; // (27),(A.4)
+        const double Qt =
+            -2 * td * (q.dot(M * qd) + (rA * U01 + U11).dot(qd) - q.dot((rA * D0 + D1) * qd)) -
+            2 * mt * td *
+                (q.dot(N1tN1 * qd) + q.dot(N2tN2 * qd) + rL * (N1t.dot(qd) - q.dot(St * qd)));
+        const VectorXd Qq = td * td * (rA * U01 + U11) + mt * td * td * rL * N1t; // (29),(A.7)
+        // Damping (46) with C_H = 0: Rayleigh on the beam's M_i, K_i (35) and
+        // linear drag beta1/rho times the beam's mass blocks (39).
+        const double c = beta1 / rho;
+        const double Ct = c * (Mtt_b * td + Mtq_b.dot(qd));
+        const VectorXd Cq = (b1 * M + b2 * K) * qd + c * (Mtq_b * td + M * qd);
+        MatrixXd A = MatrixXd::Zero(n + 1, n + 1);
+        A(0, 0) = Mtt;
+        A.block(0, 1, 1, n) = Mtq.transpose();
+        A.block(1, 0, n, 1) = Mtq;
+        A.block(1, 1, n, n) = Mqq;
+        VectorXd b(n + 1);
+        b[0] = Qt + torque(t) - Ct;
+        b.tail(n) = Qq - 2 * td * (G + Gt) * qd - Kqq * q - Cq;
+        const VectorXd acc = A.partialPivLu().solve(b);
+        VectorXd dy(2 + 2 * n);
+        dy << td, acc[0], qd, acc.tail(n);
+        return dy;
+    }
+};
+
+// Hub torque tau(t) applied through a Force::Custom mobility force.
+class HubTorque : public SimTK::Force::Custom::Implementation {
+public:
+    HubTorque(const SimTK::MobilizedBody& hub, std::function<double(double)> tau)
+        : hub_(hub), tau_(std::move(tau)) {}
+    void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
+                   SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const override {
+        hub_.applyOneMobilityForce(s, 0, tau_(s.getTime()), mobilityForces);
+    }
+    SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+
+private:
+    SimTK::MobilizedBody hub_;
+    std::function<double(double)> tau_;
+};
+
+struct PaperCase {
+    const char* name;
+    bool axial;
+    double EA, b1, b2, beta1;
+};
+
+class PaperEquations : public ::testing::TestWithParam<PaperCase> {};
+
+} // namespace
+
+TEST_P(PaperEquations, DenseMatrixFormAgreesWithSimbodySubsystemOnPinnedHub) {
+    const PaperCase c = GetParam();
+    PaperSystem p;
+    p.rho = 0.69167;
+    p.EA = c.EA;
+    p.EI = 6.8952e10 * 1.3021e-10;
+    p.L = 1.8;
+    p.JH = 1.16;
+    p.rA = 0.121;
+    p.mt = 0.09;
+    p.b1 = c.b1;
+    p.b2 = c.b2;
+    p.beta1 = c.beta1;
+    p.ne = 3;
+    p.axial = c.axial;
+    p.torque = [](double t) { return 0.8 * std::sin(5 * t); };
+    p.build();
+
+    BeamSection sec{p.rho, p.EA, p.EI};
+    BeamOptions o;
+    o.length = p.L;
+    o.numElements = p.ne;
+    o.axialDofs = p.axial;
+    o.tipMass = p.mt;
+    o.rayleighMass = p.b1;
+    o.rayleighStiffness = p.b2;
+    o.linearDrag = p.beta1;
+    test::PinnedHubModel m(p.JH, p.rA, sec, o);
+    SimTK::Force::Custom(m.forces, new HubTorque(m.hub, p.torque));
+    SimTK::State s = m.system.realizeTopology();
+    const VectorXd q0 = m.beam->getModel().staticTipLoadShape(-0.229);
+    const double rate0 = 3.473;
+    m.hub.setRate(s, rate0);
+    m.beam->setQ(s, toSimTK(q0));
+    ASSERT_EQ(m.beam->getModel().numDofs(), p.n);
+
+    SimTK::RungeKuttaMersonIntegrator integ(m.system);
+    const double accuracy = 1e-10;
+    integ.setAccuracy(accuracy);
+    SimTK::TimeStepper ts(m.system, integ);
+    ts.initialize(s);
+
+    VectorXd y = VectorXd::Zero(2 + 2 * p.n);
+    y[1] = rate0;
+    y.segment(2, p.n) = q0;
+    const double T = 0.5;
+    double t = 0, maxTipErr = 0, maxRateErr = 0, maxTip = 0;
+    for (int k = 1; k <= 5; ++k) {
+        const double t1 = T * k / 5;
+        y = test::rk4([&](double tt, const VectorXd& yy) { return p.rhs(tt, yy); }, y, t, t1,
+                      int((t1 - t) / 1e-5));
+        t = t1;
+        ts.stepTo(t1);
+        const SimTK::State& st = ts.getState();
+        const double tipDense = y[2 + p.dof(p.ne, 1)];
+        maxTip = std::max(maxTip, std::abs(tipDense));
+        maxTipErr = std::max(maxTipErr, std::abs(m.beam->getTipDeflection(st) - tipDense));
+        maxRateErr = std::max(maxRateErr, std::abs(m.hub.getRate(st) - y[1]));
+        EXPECT_NEAR(m.hub.getAngle(st), y[0], 1e-7 * std::abs(y[0]));
+    }
+    std::printf("%s: max tip error %.2e m (of %.3f m), max hub-rate error %.2e rad/s\n", c.name,
+                maxTipErr, maxTip, maxRateErr);
+    // Integrator accuracy 1e-10 (relative, per step); 100x for 0.5 s of motion.
+    EXPECT_LT(maxTipErr, 100 * accuracy * maxTip);
+    EXPECT_LT(maxRateErr, 100 * accuracy * rate0);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, PaperEquations,
+    ::testing::Values(PaperCase{"Inextensible", false, 0, 0, 0, 0},
+                      PaperCase{"InextensibleDamped", false, 0, 0.056, 1e-3, 0.3},
+                      PaperCase{"AxialDamped", true, 2.0e4, 0.056, 1e-3, 0.3}),
+    [](const ::testing::TestParamInfo<PaperCase>& i) { return std::string(i.param.name); });
