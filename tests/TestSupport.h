@@ -46,6 +46,26 @@ inline Eigen::VectorXd rk4(const std::function<Eigen::VectorXd(double, const Eig
     return y;
 }
 
+// Torque tau(t) about the hub's z axis. On a one-mobility hub (Pin) it is a
+// mobility force; otherwise a body torque about Ground's z axis.
+class HubTorque : public SimTK::Force::Custom::Implementation {
+public:
+    HubTorque(const SimTK::MobilizedBody& hub, std::function<double(double)> tau)
+        : hub_(hub), tau_(std::move(tau)) {}
+    void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                   SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const override {
+        if (hub_.getNumU(s) == 1)
+            hub_.applyOneMobilityForce(s, 0, tau_(s.getTime()), mobilityForces);
+        else
+            hub_.applyBodyTorque(s, SimTK::Vec3(0, 0, tau_(s.getTime())), bodyForces);
+    }
+    SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+
+private:
+    SimTK::MobilizedBody hub_;
+    std::function<double(double)> tau_;
+};
+
 // A hub on a Pin about Ground's z axis carrying one beam at radius rA.
 struct PinnedHubModel {
     SimTK::MultibodySystem system;

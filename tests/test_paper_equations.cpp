@@ -165,22 +165,6 @@ struct PaperSystem {
     }
 };
 
-// Hub torque tau(t) applied through a Force::Custom mobility force.
-class HubTorque : public SimTK::Force::Custom::Implementation {
-public:
-    HubTorque(const SimTK::MobilizedBody& hub, std::function<double(double)> tau)
-        : hub_(hub), tau_(std::move(tau)) {}
-    void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
-                   SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const override {
-        hub_.applyOneMobilityForce(s, 0, tau_(s.getTime()), mobilityForces);
-    }
-    SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
-
-private:
-    SimTK::MobilizedBody hub_;
-    std::function<double(double)> tau_;
-};
-
 struct PaperCase {
     const char* name;
     bool axial;
@@ -219,7 +203,7 @@ TEST_P(PaperEquations, DenseMatrixFormAgreesWithSimbodySubsystemOnPinnedHub) {
     o.rayleighStiffness = p.b2;
     o.linearDrag = p.beta1;
     test::PinnedHubModel m(p.JH, p.rA, sec, o);
-    SimTK::Force::Custom(m.forces, new HubTorque(m.hub, p.torque));
+    SimTK::Force::Custom(m.forces, new test::HubTorque(m.hub, p.torque));
     SimTK::State s = m.system.realizeTopology();
     const VectorXd q0 = m.beam->getModel().staticTipLoadShape(-0.229);
     const double rate0 = 3.473;

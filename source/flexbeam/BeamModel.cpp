@@ -105,6 +105,8 @@ void validateBeamInput(const BeamSection& s, const BeamOptions& o) {
     requireNonNegative("BeamOptions.quadraticDrag (beta2)", o.quadraticDrag, "N s^2/m^3");
     if (!std::isnan(o.deflectionScale))
         requirePositive("BeamOptions.deflectionScale", o.deflectionScale, "m");
+    if (!std::isnan(o.divergenceLimit))
+        requirePositive("BeamOptions.divergenceLimit", o.divergenceLimit, "m");
 }
 
 Matrix6d InertiaAtQ::spatialInertia() const {
@@ -475,6 +477,38 @@ Eigen::Vector2d BeamModel::displacement(const Eigen::VectorXd& q, double x) cons
         u1 -= 0.5 * wc;
     }
     return {u1, u2};
+}
+
+double BeamModel::divergenceLimit() const {
+    return std::isnan(options_.divergenceLimit) ? options_.length : options_.divergenceLimit;
+}
+
+double BeamModel::divergenceMargin(const Eigen::VectorXd& q) const {
+    double maxW = 0;
+    for (int node = 1; node <= numElements(); ++node)
+        maxW = std::max(maxW, std::abs(q[dofIndex(node, Dof::Transverse)]));
+    return divergenceLimit() - maxW;
+}
+
+std::string BeamModel::checkDivergence(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                       double slack) const {
+    if (!q.allFinite() || !qd.allFinite())
+        return "the deformation became non-finite (NaN or infinite)";
+    const double limit = divergenceLimit();
+    for (int node = 1; node <= numElements(); ++node) {
+        const double w = q[dofIndex(node, Dof::Transverse)];
+        if (std::abs(w) >= limit * (1 - slack)) {
+            std::ostringstream os;
+            os << "the transverse deflection at node " << node << " (x = " << nodes_[node]
+               << " m) reached " << w << " m, the divergence limit " << limit
+               << " m (BeamOptions::divergenceLimit)";
+            if (options_.model == DeformationModel::TLM)
+                os << "; the traditional linear model softens with spin and diverges above its "
+                      "critical rate";
+            return os.str();
+        }
+    }
+    return {};
 }
 
 Eigen::VectorXd BeamModel::staticTipLoadShape(double tipDeflection) const {

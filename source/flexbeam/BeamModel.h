@@ -104,6 +104,12 @@ struct BeamOptions {
     (default) means 0.01 L. The Z weights of a Simbody integrator are derived
     from it. */
     double deflectionScale = std::numeric_limits<double>::quiet_NaN();
+    /** Divergence limit, m; > 0. NaN (default) means L. A nodal transverse
+    deflection beyond it (or any non-finite deformation) stops the
+    simulation with an error that says so: the small-deformation model no
+    longer describes the beam (the TLM above its critical spin rate, for
+    instance, diverges). */
+    double divergenceLimit = std::numeric_limits<double>::quiet_NaN();
 };
 
 /** Checks @p section and @p options; throws std::invalid_argument naming the
@@ -282,6 +288,15 @@ public:
     Eigen::Vector2d displacement(const Eigen::VectorXd& q, double x) const;
     /** Slope psi = dw2/dx at x, rad. */
     double slope(const Eigen::VectorXd& q, double x) const;
+
+    /** The divergence limit in use, m (BeamOptions::divergenceLimit or L). */
+    double divergenceLimit() const;
+    /** limit - max nodal |w2|, m: negative once the beam has diverged. */
+    double divergenceMargin(const Eigen::VectorXd& q) const;
+    /** Empty if @p q, @p qd are finite and every nodal transverse deflection
+    is below limit * (1 - slack); otherwise a sentence saying what diverged. */
+    std::string checkDivergence(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                double slack = 0) const;
 
     /** Static deflection shape under a transverse tip force (solves K q = F),
     scaled so that w2(L) = @p tipDeflection (m). */

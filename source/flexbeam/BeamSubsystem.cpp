@@ -4,6 +4,7 @@
 #include "flexbeam/detail/BeamSubsystemGuts.h"
 
 #include <Eigen/LU>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -41,6 +42,24 @@ Eigen::Matrix3d crossMatrix(const Vec3& c) {
     m << 0, -c[2], c[1], c[2], 0, -c[0], -c[1], c[0], 0;
     return m;
 }
+
+// Terminates the simulation when a beam's deflection leaves the range the
+// small-deformation model describes.
+class DivergenceHandler : public SimTK::TriggeredEventHandler {
+public:
+    explicit DivergenceHandler(const BeamSubsystem::Guts& guts)
+        : TriggeredEventHandler(Stage::Dynamics), guts_(guts) {
+        getTriggerInfo().setTriggerOnRisingSignTransition(false);
+    }
+    Real getValue(const State& s) const override { return guts_.divergenceMargin(s); }
+    void handleEvent(State& s, Real, bool& shouldTerminate) const override {
+        guts_.recordDivergence(guts_.describeDivergence(s));
+        shouldTerminate = true;
+    }
+
+private:
+    const BeamSubsystem::Guts& guts_;
+};
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -49,7 +68,10 @@ Eigen::Matrix3d crossMatrix(const Vec3& c) {
 BeamSubsystem::BeamSubsystem(MultibodySystem& system) {
     adoptSubsystemGuts(new Guts());
     system.addForceSubsystem(*this); // the system takes ownership of the guts
+    system.addEventHandler(new DivergenceHandler(getGuts()));
 }
+
+const std::string& BeamSubsystem::getDivergenceMessage() const { return getGuts().divergence(); }
 
 const BeamSubsystem::Guts& BeamSubsystem::getGuts() const {
     return dynamic_cast<const Guts&>(getSubsystemGuts());
@@ -180,6 +202,26 @@ SpatialVec BeamSubsystem::Guts::momentumInGround(const State& s, int b) const {
     return {H_G, L_G};
 }
 
+double BeamSubsystem::Guts::divergenceMargin(const State& s) const {
+    double margin = std::numeric_limits<double>::infinity();
+    for (int b = 0; b < numBeams(); ++b)
+        margin = std::min(margin, beams_[b].model->divergenceMargin(q(s, b)));
+    return margin;
+}
+
+std::string BeamSubsystem::Guts::describeDivergence(const State& s) const {
+    for (int b = 0; b < numBeams(); ++b) {
+        // At the event the deflection sits on the limit: a hair of slack.
+        const std::string why = beams_[b].model->checkDivergence(q(s, b), qd(s, b), 1e-6);
+        if (!why.empty()) {
+            std::ostringstream os;
+            os << "flexbeam::Beam " << b << " diverged at t = " << s.getTime() << " s: " << why;
+            return os.str();
+        }
+    }
+    return {};
+}
+
 Real BeamSubsystem::Guts::calcPotentialEnergy(const State& s) const {
     Real pe = 0;
     for (int b = 0; b < numBeams(); ++b)
@@ -288,7 +330,12 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
         const Rotation R_GF = X_GB.R() * r.X_BF.R();
         const Vec3 p_G = X_GB.R() * r.X_BF.p();
         BeamCache& bc = cache.beams[b];
-        bc.dynamics = r.model->evaluate(q(s, b), qd(s, b), frameMotion(s, b));
+        const Eigen::VectorXd qb = q(s, b), qdb = qd(s, b);
+        if (!qb.allFinite() || !qdb.allFinite()) {
+            recordDivergence(describeDivergence(s));
+            throw std::runtime_error(divergence_);
+        }
+        bc.dynamics = r.model->evaluate(qb, qdb, frameMotion(s, b));
         const Eigen::Matrix3d R_FG = toEigen(R_GF).transpose();
         bc.Phi.setZero();
         bc.Phi.block<3, 3>(0, 0) = R_FG;

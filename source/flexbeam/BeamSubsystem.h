@@ -60,6 +60,15 @@ public:
     for the total. */
     SimTK::SpatialVec calcMomentumAboutGroundOrigin(const SimTK::State& state) const;
 
+    /** Why the beams stopped the last simulation, or "" if they did not.
+    A beam whose nodal transverse deflection exceeds its divergence limit
+    (BeamOptions::divergenceLimit) triggers a termination event: the
+    integrator stops there with Integrator::EventHandlerRequestedTermination
+    (TimeStepper::stepTo() returns Integrator::EndOfSimulation) and this
+    message names the beam, the time and the deflection. A non-finite
+    deformation makes the integrator fail; the message then says so too. */
+    const std::string& getDivergenceMessage() const;
+
     /** Number of calls to SimbodyMatterSubsystem::calcAcceleration() made by the
     most recent Dynamics realization (1 + 6 * number of hub bodies). */
     int getNumAccelerationCallsPerRealization() const;

@@ -54,6 +54,14 @@ public:
 
     SimTK::Real calcPotentialEnergy(const SimTK::State& state) const override;
 
+    /** Margin to divergence: min over beams of (limit - max nodal |w2|), m. */
+    double divergenceMargin(const SimTK::State& s) const;
+    /** Records why the simulation was stopped (see BeamSubsystem). */
+    void recordDivergence(const std::string& why) const { divergence_ = why; }
+    const std::string& divergence() const { return divergence_; }
+    /** The first beam whose state diverged, with the reason ("" if none). */
+    std::string describeDivergence(const SimTK::State& s) const;
+
 protected:
     int realizeSubsystemTopologyImpl(SimTK::State& s) const override;
     int realizeSubsystemInstanceImpl(const SimTK::State& s) const override;
@@ -72,6 +80,8 @@ private:
     mutable std::vector<SimTK::MobilizedBodyIndex> hubs_; // distinct hub bodies
     mutable std::vector<int> hubSlot_; // beam -> index into hubs_
     mutable SimTK::CacheEntryIndex dynamicsCache_;
+    // Diagnostic, not state: why the last simulation was stopped.
+    mutable std::string divergence_;
 
     const SimTK::SimbodyMatterSubsystem& matter() const {
         return getMultibodySystem().getMatterSubsystem();
