@@ -1,1 +1,8 @@
-
+foreach(example spinning_hub flexible_two_link_arm)
+    add_executable(${example} ${example}.cpp)
+    target_link_libraries(${example} PRIVATE flexbeam::flexbeam)
+    if(FLEXBEAM_BUILD_TESTS)
+        # Each example checks its own energy budget and exits non-zero if it fails.
+        add_test(NAME example_${example} COMMAND ${example})
+    endif()
+endforeach()

@@ -19,3 +19,10 @@ flexbeam_test(test_paper_equations)
 flexbeam_test(test_hub_representations)
 flexbeam_test(test_bad_input)
 flexbeam_test(test_divergence)
+flexbeam_test(test_decorations)
+
+# The exported CMake package works for a downstream Release build.
+add_test(NAME InstalledPackage.ConsumerBuildsAndRunsInRelease
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check.sh ${CMAKE_BINARY_DIR}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/consumer)
+set_tests_properties(InstalledPackage.ConsumerBuildsAndRunsInRelease PROPERTIES TIMEOUT 600)

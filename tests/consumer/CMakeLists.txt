@@ -1,0 +1,9 @@
+# A minimal downstream project: finds the installed flexbeam package and
+# builds in Release (CMake's -DNDEBUG), which only works because the exported
+# target carries -UNDEBUG (see source/CMakeLists.txt).
+cmake_minimum_required(VERSION 3.16)
+project(flexbeam_consumer CXX)
+set(CMAKE_CXX_STANDARD 17)
+find_package(flexbeam REQUIRED)
+add_executable(consumer consumer.cpp)
+target_link_libraries(consumer PRIVATE flexbeam::flexbeam)

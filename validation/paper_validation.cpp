@@ -1,0 +1,628 @@
+// Reproduces section 4 of Yang, Hong & Yu, J. Sound Vib. 266 (2003) 759-774
+// with flexbeam: Example 4.1 (hub maneuver, Yigit et al. parameters) and
+// Example 4.2 (free vibration, Table 1). Uses the public API only: this is
+// also a model of how to embed beams in a Simbody model.
+//
+// Writes CSV time series and spectra, summary.json and runinfo.json into the
+// output folder; make_figures.py turns them into figures and report.md.
+// Exit status: 0 if every CCM number is within the tolerance stated in
+// checks() below, 1 if one is not, 2 on error.
+//
+// Usage: paper_validation [--out DIR] [--full] [--threads N]
+#include "flexbeam/flexbeam.h"
+
+#include <Simbody.h>
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+using flexbeam::Beam;
+using flexbeam::BeamOptions;
+using flexbeam::BeamSection;
+using flexbeam::BeamSubsystem;
+using flexbeam::DeformationModel;
+
+namespace {
+
+//------------------------------------------------------------------------------
+// Time series and their analysis
+//------------------------------------------------------------------------------
+struct Series {
+    std::vector<double> t, tip, rate;
+};
+
+struct RunResult {
+    std::string key;
+    Series series;
+    bool diverged = false;
+    std::string message;
+    double wallSeconds = 0;
+    long steps = 0;
+};
+
+// Amplitude spectrum |X(f)| of x (mean removed, Hann window, amplitude
+// normalized so that a sinusoid of amplitude a reads a) on a uniform grid.
+std::vector<std::pair<double, double>> amplitudeSpectrum(const std::vector<double>& t,
+                                                         const std::vector<double>& x,
+                                                         double t0, double fMax, double df) {
+    std::vector<double> tt, xx;
+    for (std::size_t k = 0; k < t.size(); ++k)
+        if (t[k] >= t0) {
+            tt.push_back(t[k]);
+            xx.push_back(x[k]);
+        }
+    const std::size_t n = xx.size();
+    double mean = 0;
+    for (double v : xx) mean += v;
+    mean /= double(n);
+    double wsum = 0;
+    std::vector<double> w(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        w[k] = 0.5 - 0.5 * std::cos(2 * M_PI * double(k) / double(n - 1));
+        wsum += w[k];
+    }
+    std::vector<std::pair<double, double>> spec;
+    for (double f = df; f <= fMax + 1e-12; f += df) {
+        std::complex<double> s = 0;
+        for (std::size_t k = 0; k < n; ++k)
+            s += w[k] * (xx[k] - mean) * std::polar(1.0, -2 * M_PI * f * (tt[k] - tt[0]));
+        spec.emplace_back(f, 2 * std::abs(s) / wsum);
+    }
+    return spec;
+}
+
+// Peak of a spectrum within [f0, f1], refined by a parabola through the
+// three grid points around the maximum. Returns (frequency, amplitude).
+std::pair<double, double> spectralPeak(const std::vector<std::pair<double, double>>& spec,
+                                       double f0, double f1) {
+    std::size_t best = 0;
+    double a = -1;
+    for (std::size_t k = 0; k < spec.size(); ++k)
+        if (spec[k].first >= f0 && spec[k].first <= f1 && spec[k].second > a) {
+            a = spec[k].second;
+            best = k;
+        }
+    if (best == 0 || best + 1 >= spec.size()) return spec[best];
+    const double ym = spec[best - 1].second, y0 = spec[best].second, yp = spec[best + 1].second;
+    const double denom = ym - 2 * y0 + yp;
+    const double shift = denom != 0 ? 0.5 * (ym - yp) / denom : 0;
+    const double df = spec[best + 1].first - spec[best].first;
+    return {spec[best].first + shift * df, y0 - 0.25 * (ym - yp) * shift};
+}
+
+// Mean frequency from the zero crossings of (x - mean) after t0, Hz.
+double zeroCrossingFrequency(const Series& s, double t0) {
+    std::vector<double> crossings;
+    double mean = 0;
+    int count = 0;
+    for (std::size_t k = 0; k < s.t.size(); ++k)
+        if (s.t[k] >= t0) {
+            mean += s.tip[k];
+            ++count;
+        }
+    mean /= std::max(count, 1);
+    for (std::size_t k = 1; k < s.t.size(); ++k) {
+        if (s.t[k - 1] < t0) continue;
+        const double a = s.tip[k - 1] - mean, b = s.tip[k] - mean;
+        if ((a < 0) != (b < 0))
+            crossings.push_back(s.t[k - 1] + (s.t[k] - s.t[k - 1]) * a / (a - b));
+    }
+    if (crossings.size() < 3) return std::nan("");
+    return 0.5 * double(crossings.size() - 1) / (crossings.back() - crossings.front());
+}
+
+double maxAbs(const std::vector<double>& v) {
+    double m = 0;
+    for (double x : v) m = std::max(m, std::abs(x));
+    return m;
+}
+
+//------------------------------------------------------------------------------
+// The two examples as Simbody models
+//------------------------------------------------------------------------------
+
+// Hub torque tau(t) on the hub's pin (rest-to-rest pulse of Example 4.1).
+class HubTorque : public SimTK::Force::Custom::Implementation {
+public:
+    HubTorque(const SimTK::MobilizedBody& hub, std::function<double(double)> tau)
+        : hub_(hub), tau_(std::move(tau)) {}
+    void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
+                   SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const override {
+        hub_.applyOneMobilityForce(s, 0, tau_(s.getTime()), mobilityForces);
+    }
+    SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+
+private:
+    SimTK::MobilizedBody hub_;
+    std::function<double(double)> tau_;
+};
+
+struct HubBeamRun {
+    double hubInertia, rA, rate0, tip0;
+    BeamSection section;
+    BeamOptions options;
+    std::function<double(double)> torque; // may be empty
+    std::vector<double> breakTimes;       // torque discontinuities
+    double duration, dtOut, accuracy;
+};
+
+RunResult simulate(const std::string& key, const HubBeamRun& r) {
+    const auto wall0 = std::chrono::steady_clock::now();
+    SimTK::MultibodySystem system;
+    SimTK::SimbodyMatterSubsystem matter(system);
+    SimTK::GeneralForceSubsystem forces(system);
+    BeamSubsystem beams(system); // last force subsystem
+    // The hub: a rigid body on a pin about Ground's z axis with inertia J_H
+    // (its mass and in-plane inertias play no role for a fixed pin).
+    const SimTK::Body::Rigid hubBody(SimTK::MassProperties(
+        1.0, SimTK::Vec3(0), SimTK::Inertia(r.hubInertia, r.hubInertia, r.hubInertia)));
+    SimTK::MobilizedBody::Pin hub(matter.Ground(), SimTK::Transform(), hubBody,
+                                  SimTK::Transform());
+    if (r.torque) SimTK::Force::Custom(forces, new HubTorque(hub, r.torque));
+    // The beam is clamped at radius r_A: frame F = hub frame shifted by r_A.
+    Beam beam(beams, hub, SimTK::Transform(SimTK::Vec3(r.rA, 0, 0)), r.section, r.options);
+
+    SimTK::State s = system.realizeTopology();
+    hub.setRate(s, r.rate0);
+    if (r.tip0 != 0) {
+        const Eigen::VectorXd q0 = beam.getModel().staticTipLoadShape(r.tip0);
+        SimTK::Vector q(int(q0.size()));
+        for (int i = 0; i < q.size(); ++i) q[i] = q0[i];
+        beam.setQ(s, q);
+    }
+    SimTK::RungeKuttaMersonIntegrator integ(system);
+    integ.setAccuracy(r.accuracy);
+    integ.setAllowInterpolation(false); // steps end on output times and torque breaks
+    integ.setFinalTime(r.duration);
+    SimTK::TimeStepper ts(system, integ);
+    ts.initialize(s);
+
+    RunResult out;
+    out.key = key;
+    auto record = [&](const SimTK::State& st) {
+        out.series.t.push_back(st.getTime());
+        out.series.tip.push_back(beam.getTipDeflection(st));
+        out.series.rate.push_back(hub.getRate(st));
+    };
+    record(ts.getState());
+    std::vector<double> times;
+    const int nOut = int(std::lround(r.duration / r.dtOut));
+    for (int k = 1; k <= nOut; ++k) times.push_back(k * r.dtOut);
+    for (double b : r.breakTimes) times.push_back(b);
+    std::sort(times.begin(), times.end());
+    times.erase(std::unique(times.begin(), times.end(),
+                            [](double a, double b) { return std::abs(a - b) < 1e-12; }),
+                times.end());
+    for (double t : times) {
+        const auto status = ts.stepTo(t);
+        if (status == SimTK::Integrator::EndOfSimulation && ts.getTime() < t - 1e-9) {
+            out.diverged = true;
+            out.message = beams.getDivergenceMessage();
+            record(ts.getState());
+            break;
+        }
+        // Only the regular output times go into the series.
+        if (std::abs(std::remainder(t, r.dtOut)) < 1e-9) record(ts.getState());
+    }
+    out.steps = integ.getNumStepsTaken();
+    out.wallSeconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    return out;
+}
+
+// Example 4.1: L = 0.5 m, rho = 0.0858 kg/m, EI = 5.50 N m^2,
+// J_H = 7.845e-4 kg m^2, r_A = 0.05 m; torque pulse tau_P = 1 N m on
+// [0, 0.05], 0 on (0.05, 0.1), -tau_P on [0.1, 0.15], 0 after (DESIGN.md: the
+// printed eq. 47 is garbled). No damping.
+HubBeamRun example1(double mt, DeformationModel model, int n) {
+    HubBeamRun r;
+    r.hubInertia = 7.845e-4;
+    r.rA = 0.05;
+    r.rate0 = 0;
+    r.tip0 = 0;
+    r.section.massPerLength = 0.0858;
+    r.section.bendingStiffness = 5.50;
+    r.options.length = 0.5;
+    r.options.numElements = n;
+    r.options.model = model;
+    r.options.tipMass = mt;
+    r.torque = [](double t) {
+        if (t <= 0.05) return 1.0;
+        if (t < 0.1) return 0.0;
+        if (t <= 0.15) return -1.0;
+        return 0.0;
+    };
+    r.breakTimes = {0.05, 0.1, 0.15};
+    r.duration = 1.0;
+    r.dtOut = 1e-3;
+    r.accuracy = 1e-6;
+    return r;
+}
+
+// Example 4.2 (Table 1): L = 1.8 m, rho = 0.69167 kg/m, E = 6.8952e10 Pa,
+// A_r = 2.5e-4 m^2, I = 1.3021e-10 m^4, J_H = 1.16 kg m^2, m_t = 0.09 kg,
+// r_A = 0.121 m, b1 = 0.056, b2 = 0, beta1 = 0.3, beta2 = 0, C_H = 0.
+// Initial: static tip-load shape with w(L) = -0.229 m (against the spin),
+// zero deformation rate, hub rate 3.473 rad/s (DESIGN.md).
+HubBeamRun example2(bool damped, DeformationModel model, int n, double duration) {
+    HubBeamRun r;
+    r.hubInertia = 1.16;
+    r.rA = 0.121;
+    r.rate0 = 3.473;
+    r.tip0 = -0.229;
+    r.section.massPerLength = 0.69167;
+    r.section.axialStiffness = 6.8952e10 * 0.00025;
+    r.section.bendingStiffness = 6.8952e10 * 1.3021e-10;
+    r.options.length = 1.8;
+    r.options.numElements = n;
+    r.options.model = model;
+    r.options.tipMass = 0.09;
+    if (damped) {
+        r.options.rayleighMass = 0.056;
+        r.options.linearDrag = 0.3;
+    }
+    r.duration = duration;
+    r.dtOut = 0.01;
+    r.accuracy = 1e-5;
+    return r;
+}
+
+//------------------------------------------------------------------------------
+// Output helpers
+//------------------------------------------------------------------------------
+void writeSeries(const std::filesystem::path& file, const Series& s) {
+    std::ofstream f(file);
+    f << "t_s,tip_deflection_m,hub_rate_rad_s\n";
+    f.precision(10);
+    for (std::size_t k = 0; k < s.t.size(); ++k)
+        f << s.t[k] << "," << s.tip[k] << "," << s.rate[k] << "\n";
+}
+
+void writeSpectrum(const std::filesystem::path& file,
+                   const std::vector<std::pair<double, double>>& spec) {
+    std::ofstream f(file);
+    f << "f_hz,amplitude_m\n";
+    f.precision(10);
+    for (const auto& [fr, a] : spec) f << fr << "," << a << "\n";
+}
+
+std::string num(double v) {
+    if (!std::isfinite(v)) return "null";
+    std::ostringstream os;
+    os.precision(6);
+    os << v;
+    return os.str();
+}
+
+const char* modelName(DeformationModel m) { return m == DeformationModel::CCM ? "ccm" : "tlm"; }
+
+} // namespace
+
+int main(int argc, char** argv) {
+    try {
+        std::filesystem::path out = "build/validation";
+        bool full = false;
+        unsigned threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
+        for (int i = 1; i < argc; ++i) {
+            const std::string a = argv[i];
+            if (a == "--out" && i + 1 < argc)
+                out = argv[++i];
+            else if (a == "--full")
+                full = true;
+            else if (a == "--threads" && i + 1 < argc)
+                threads = unsigned(std::max(1, std::atoi(argv[++i])));
+            else {
+                std::cerr << "usage: paper_validation [--out DIR] [--full] [--threads N]\n";
+                return 2;
+            }
+        }
+        std::filesystem::create_directories(out / "data");
+        const std::vector<int> meshes = full ? std::vector<int>{4, 8, 16, 32}
+                                             : std::vector<int>{4, 8, 16};
+        const int headline = 16; // mesh of the numbers set beside the paper's
+        const double duration2 = 20.0;
+
+        // The job list.
+        struct Job {
+            std::string key;
+            HubBeamRun run;
+        };
+        std::vector<Job> jobs;
+        for (int n : meshes) {
+            for (double mt : {0.0, 0.015})
+                for (DeformationModel m : {DeformationModel::CCM, DeformationModel::TLM}) {
+                    std::ostringstream k;
+                    k << "ex1_mt" << (mt > 0 ? "0.015" : "0") << "_" << modelName(m) << "_n" << n;
+                    jobs.push_back({k.str(), example1(mt, m, n)});
+                }
+            for (bool damped : {true, false})
+                for (DeformationModel m : {DeformationModel::CCM, DeformationModel::TLM}) {
+                    std::ostringstream k;
+                    k << "ex2_" << modelName(m) << "_" << (damped ? "damped" : "undamped") << "_n"
+                      << n;
+                    jobs.push_back({k.str(), example2(damped, m, n, duration2)});
+                }
+        }
+        // Diagnostic: does modelling the axial DOFs (EA of Table 1) change the
+        // damped TLM? (n = 4: the axial modes make this run expensive.)
+        {
+            HubBeamRun r = example2(true, DeformationModel::TLM, 4, duration2);
+            r.options.axialDofs = true;
+            jobs.push_back({"ex2_tlm_damped_axial_n4", r});
+        }
+        // Longest first, so that the two workers finish together.
+        std::stable_sort(jobs.begin(), jobs.end(), [](const Job& a, const Job& b) {
+            auto cost = [](const Job& j) {
+                const double n = j.run.options.numElements;
+                const double axial = j.run.options.axialDofs ? 16 : 1; // measured, roughly
+                return axial * n * n * j.run.duration /
+                       (j.run.options.length * j.run.options.length);
+            };
+            return cost(a) > cost(b);
+        });
+
+        std::printf("flexbeam paper validation: %zu simulations on %u threads (%s set)\n",
+                    jobs.size(), threads, full ? "full" : "quick");
+        std::map<std::string, RunResult> results;
+        std::mutex mutex;
+        std::atomic<std::size_t> next{0};
+        std::atomic<int> done{0};
+        const auto wall0 = std::chrono::steady_clock::now();
+        auto worker = [&]() {
+            for (std::size_t j; (j = next++) < jobs.size();) {
+                RunResult r = simulate(jobs[j].key, jobs[j].run);
+                std::lock_guard<std::mutex> lock(mutex);
+                std::printf("  [%2d/%zu] %-26s %7.1f s wall, %8ld steps%s\n", ++done, jobs.size(),
+                            r.key.c_str(), r.wallSeconds, r.steps,
+                            r.diverged ? "  (diverged)" : "");
+                std::fflush(stdout);
+                results[r.key] = std::move(r);
+            }
+        };
+        std::vector<std::thread> pool;
+        for (unsigned i = 0; i < threads; ++i) pool.emplace_back(worker);
+        for (auto& t : pool) t.join();
+        const double wallTotal =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+
+        for (const auto& [key, r] : results) writeSeries(out / "data" / (key + ".csv"), r.series);
+
+        // Clamped-free natural frequencies with the tip mass (Example 4.2's
+        // beam), Hz. The third-mode band lies between the geometric means of
+        // modes 2/3 and 3/4.
+        std::map<int, double> clamped;
+        std::map<int, std::pair<double, double>> band3;
+        for (int n : meshes) {
+            const HubBeamRun r = example2(false, DeformationModel::CCM, n, 1.0);
+            const Eigen::VectorXd w =
+                flexbeam::BeamModel(r.section, r.options).naturalFrequencies() / (2 * M_PI);
+            clamped[n] = w[0];
+            band3[n] = {std::sqrt(w[1] * w[2]), w.size() > 3 ? std::sqrt(w[2] * w[3]) : 2 * w[2]};
+        }
+
+        // Example 4.2 metrics per run and mesh. Spectra over the whole 20 s
+        // record (resolution 1/20 s = 0.05 Hz; the grid is 0.002 Hz and the
+        // peak is refined by a parabola).
+        struct Ex2 {
+            double f1 = NAN, f1zc = NAN, maxTip = NAN, f3 = NAN, a3 = NAN, a1 = NAN;
+            double minRate = NAN, maxRate = NAN, divergedAt = NAN;
+            bool bounded = true;
+        };
+        std::map<std::string, std::map<int, Ex2>> ex2;
+        for (int n : meshes)
+            for (const char* c : {"ccm_damped", "ccm_undamped", "tlm_damped", "tlm_undamped"}) {
+                const RunResult& r = results.at(std::string("ex2_") + c + "_n" + std::to_string(n));
+                Ex2 e;
+                e.maxTip = maxAbs(r.series.tip);
+                e.bounded = !r.diverged;
+                e.minRate = *std::min_element(r.series.rate.begin(), r.series.rate.end());
+                e.maxRate = *std::max_element(r.series.rate.begin(), r.series.rate.end());
+                if (r.diverged) e.divergedAt = r.series.t.back();
+                if (!r.diverged) {
+                    const auto spec = amplitudeSpectrum(r.series.t, r.series.tip, 0, 20, 0.002);
+                    const auto p1 = spectralPeak(spec, 0.2, 3.0);
+                    const auto p3 = spectralPeak(spec, band3[n].first, band3[n].second);
+                    e.f1 = p1.first;
+                    e.a1 = p1.second;
+                    e.f3 = p3.first;
+                    e.a3 = p3.second;
+                    e.f1zc = zeroCrossingFrequency(r.series, 0);
+                    if (n == headline) writeSpectrum(out / "data" / (std::string("ex2_") + c +
+                                                                      "_spectrum.csv"),
+                                                     spec);
+                }
+                ex2[c][n] = e;
+            }
+
+        // Example 4.1 metrics: extreme tip deflections, peak hub rate, and the
+        // residual vibration frequency after the maneuver (t > t3 = 0.15 s).
+        struct Ex1 {
+            double tipMin, tipMax, peakRate, fResidual, tipMaxFirstPulse;
+        };
+        std::map<std::string, std::map<int, Ex1>> ex1;
+        for (int n : meshes)
+            for (const char* mt : {"mt0", "mt0.015"})
+                for (const char* m : {"ccm", "tlm"}) {
+                    const RunResult& r =
+                        results.at(std::string("ex1_") + mt + "_" + m + "_n" + std::to_string(n));
+                    Ex1 e;
+                    e.tipMin = *std::min_element(r.series.tip.begin(), r.series.tip.end());
+                    e.tipMax = *std::max_element(r.series.tip.begin(), r.series.tip.end());
+                    e.peakRate = maxAbs(r.series.rate);
+                    const auto spec = amplitudeSpectrum(r.series.t, r.series.tip, 0.15, 100, 0.05);
+                    e.fResidual = spectralPeak(spec, 2, 100).first;
+                    e.tipMaxFirstPulse = 0;
+                    for (std::size_t k = 0; k < r.series.t.size(); ++k)
+                        if (r.series.t[k] <= 0.5)
+                            e.tipMaxFirstPulse =
+                                std::max(e.tipMaxFirstPulse, std::abs(r.series.tip[k]));
+                    ex1[std::string(mt) + "/" + m][n] = e;
+                }
+        // CCM - TLM difference of the Example 4.1 tip histories (headline mesh).
+        std::map<std::string, double> ex1Diff;
+        for (const char* mt : {"mt0", "mt0.015"}) {
+            const auto& a = results.at(std::string("ex1_") + mt + "_ccm_n" + std::to_string(headline));
+            const auto& b = results.at(std::string("ex1_") + mt + "_tlm_n" + std::to_string(headline));
+            double d = 0;
+            for (std::size_t k = 0; k < a.series.tip.size() && k < b.series.tip.size(); ++k)
+                d = std::max(d, std::abs(a.series.tip[k] - b.series.tip[k]));
+            ex1Diff[mt] = d / maxAbs(a.series.tip);
+        }
+
+        // summary.json
+        {
+            std::ofstream j(out / "summary.json");
+            const Ex2 &cd = ex2["ccm_damped"][headline], &cu = ex2["ccm_undamped"][headline],
+                      &td = ex2["tlm_damped"][headline], &tu = ex2["tlm_undamped"][headline];
+            j << "{\n  \"mesh_elements\": " << headline << ",\n  \"example2\": {\n";
+            j << "    \"clamped_f1_hz\": " << num(clamped[headline]) << ",\n";
+            j << "    \"ccm_damped\": {\"f1_hz\": " << num(cd.f1) << ", \"max_abs_tip_m\": "
+              << num(cd.maxTip) << ", \"f3_hz\": " << num(cd.f3) << ", \"a3_over_a1\": "
+              << num(cd.a3 / cd.a1) << "},\n";
+            j << "    \"ccm_undamped\": {\"f1_hz\": " << num(cu.f1) << ", \"max_abs_tip_m\": "
+              << num(cu.maxTip) << "},\n";
+            j << "    \"tlm_damped\": {\"f1_hz\": " << num(td.f1) << ", \"max_abs_tip_m\": "
+              << num(td.maxTip) << "},\n";
+            j << "    \"tlm_damped_axial_dofs_n4\": {\"max_abs_tip_m\": "
+              << num(maxAbs(results.at("ex2_tlm_damped_axial_n4").series.tip)) << "},\n";
+            j << "    \"tlm_undamped\": {\"bounded\": " << (tu.bounded ? "true" : "false")
+              << ", \"max_abs_tip_m\": " << num(tu.maxTip)
+              << ", \"diverged_at_s\": " << num(tu.divergedAt) << "},\n";
+            j << "    \"convergence\": {";
+            bool first = true;
+            for (const auto& [c, byN] : ex2) {
+                j << (first ? "" : ",") << "\n      \"" << c << "\": {";
+                first = false;
+                bool f2 = true;
+                for (const auto& [n, e] : byN) {
+                    j << (f2 ? "" : ", ") << "\"n" << n << "\": {\"f1_hz\": " << num(e.f1)
+                      << ", \"f1_zero_crossing_hz\": " << num(e.f1zc) << ", \"max_abs_tip_m\": "
+                      << num(e.maxTip) << ", \"f3_hz\": " << num(e.f3) << ", \"bounded\": "
+                      << (e.bounded ? "true" : "false") << ", \"diverged_at_s\": "
+                      << num(e.divergedAt) << ", \"min_hub_rate_rad_s\": " << num(e.minRate)
+                      << ", \"max_hub_rate_rad_s\": " << num(e.maxRate) << "}";
+                    f2 = false;
+                }
+                j << "}";
+            }
+            j << ",\n      \"clamped_f1_hz\": {";
+            bool f3 = true;
+            for (const auto& [n, f] : clamped) {
+                j << (f3 ? "" : ", ") << "\"n" << n << "\": " << num(f);
+                f3 = false;
+            }
+            j << "}\n    }\n  },\n  \"example1\": {\n";
+            bool fm = true;
+            for (const char* mt : {"mt0", "mt0.015"}) {
+                j << (fm ? "" : ",\n") << "    \"" << mt << "\": {";
+                fm = false;
+                bool fmod = true;
+                for (const char* m : {"ccm", "tlm"}) {
+                    const Ex1& e = ex1[std::string(mt) + "/" + m][headline];
+                    j << (fmod ? "" : ", ") << "\"" << m << "\": {\"tip_min_m\": " << num(e.tipMin)
+                      << ", \"tip_max_m\": " << num(e.tipMax) << ", \"peak_hub_rate_rad_s\": "
+                      << num(e.peakRate) << ", \"residual_f_hz\": " << num(e.fResidual)
+                      << ", \"max_abs_tip_first_0.5s_m\": " << num(e.tipMaxFirstPulse)
+                      << ", \"convergence\": {";
+                    fmod = false;
+                    bool fn = true;
+                    for (const auto& [n, en] : ex1[std::string(mt) + "/" + m]) {
+                        j << (fn ? "" : ", ") << "\"n" << n << "\": {\"tip_min_m\": "
+                          << num(en.tipMin) << ", \"tip_max_m\": " << num(en.tipMax)
+                          << ", \"peak_hub_rate_rad_s\": " << num(en.peakRate)
+                          << ", \"residual_f_hz\": " << num(en.fResidual) << "}";
+                        fn = false;
+                    }
+                    j << "}}";
+                }
+                j << ", \"ccm_tlm_max_tip_difference_relative\": " << num(ex1Diff[mt]) << "}";
+            }
+            j << "\n  }\n}\n";
+        }
+        // runinfo.json: how the numbers were obtained.
+        {
+            std::ofstream j(out / "runinfo.json");
+            j << "{\"integrator\": \"RungeKuttaMerson\", \"accuracy_example1\": 1e-6, "
+                 "\"accuracy_example2\": 1e-5, \"interpolation\": false, "
+                 "\"example1_duration_s\": 1.0, \"example1_dt_out_s\": 0.001, "
+                 "\"example2_duration_s\": "
+              << duration2
+              << ", \"example2_dt_out_s\": 0.01, \"spectrum\": \"Hann window, mean removed, "
+                 "direct DFT on a 0.002 Hz grid, parabolic peak refinement\", "
+                 "\"headline_mesh\": "
+              << headline << ", \"meshes\": [";
+            for (std::size_t i = 0; i < meshes.size(); ++i) j << (i ? ", " : "") << meshes[i];
+            j << "], \"wall_seconds\": " << num(wallTotal) << ", \"threads\": " << threads
+              << ", \"tlm_undamped_message\": \"";
+            const std::string msg =
+                results.at("ex2_tlm_undamped_n" + std::to_string(headline)).message;
+            for (char c : msg) j << (c == '"' ? '\'' : c);
+            j << "\"}\n";
+        }
+
+        // Checks against the paper, tolerances fixed before looking at results:
+        //  - clamped fundamental 0.548 Hz: +-0.001 Hz (the paper's rounding,
+        //    0.0005 Hz, doubled);
+        //  - CCM fundamentals 0.879 / 0.988 Hz: +-0.05 Hz, the resolution
+        //    1/T of a 20 s record (the paper states neither record length nor
+        //    FFT resolution);
+        //  - CCM damped maximum tip deflection = initial 0.229 m: +-1 %.
+        struct Check {
+            std::string what;
+            double ours, paper, tol;
+        };
+        const std::vector<Check> checks = {
+            {"clamped-free f1 with tip mass [Hz]", clamped[headline], 0.548, 0.001},
+            {"CCM damped f1 [Hz]", ex2["ccm_damped"][headline].f1, 0.879, 0.05},
+            {"CCM undamped f1 [Hz]", ex2["ccm_undamped"][headline].f1, 0.988, 0.05},
+            {"CCM damped max |tip| [m]", ex2["ccm_damped"][headline].maxTip, 0.229, 0.00229},
+        };
+        bool ok = true;
+        std::printf("\nExample 4.2 (n = %d, 20 s, RKM accuracy 1e-5):\n", headline);
+        std::printf("  %-36s %10s %10s %10s  %s\n", "quantity", "flexbeam", "paper", "tol", "");
+        for (const Check& c : checks) {
+            const bool pass = std::isfinite(c.ours) && std::abs(c.ours - c.paper) <= c.tol;
+            ok = ok && pass;
+            std::printf("  %-36s %10.4f %10.4f %10.4f  %s\n", c.what.c_str(), c.ours, c.paper,
+                        c.tol, pass ? "ok" : "OUTSIDE");
+        }
+        const Ex2 &td = ex2["tlm_damped"][headline], &tu = ex2["tlm_undamped"][headline];
+        std::printf("  %-36s %10.4f %10.4f %10s  (not checked: TLM)\n", "TLM damped f1 [Hz]",
+                    td.f1, 0.730, "-");
+        std::printf("  %-36s %10.4f %10.4f %10s  (not checked: TLM)\n",
+                    "TLM damped max |tip| [m]", td.maxTip, 1.26, "-");
+        std::printf("  %-36s %10s %10s %10s  %s\n", "TLM undamped", tu.bounded ? "bounded" : "diverges",
+                    "unstable", "-", tu.bounded ? "" : ("at t = " + num(tu.divergedAt) + " s").c_str());
+        std::printf("  %-36s %10.4f %10.2f %10s  (a3/a1 = %.3g)\n", "CCM damped 3rd-mode f [Hz]",
+                    ex2["ccm_damped"][headline].f3, 10.16, "-",
+                    ex2["ccm_damped"][headline].a3 / ex2["ccm_damped"][headline].a1);
+        std::printf("\nExample 4.1 (n = %d, 1 s): CCM-TLM max tip difference %.2f%% (m_t = 0), "
+                    "%.2f%% (m_t = 0.015 kg)\n",
+                    headline, 100 * ex1Diff["mt0"], 100 * ex1Diff["mt0.015"]);
+        std::printf("  residual frequency after the maneuver: %.2f Hz (m_t = 0), %.2f Hz "
+                    "(m_t = 0.015 kg)\n",
+                    ex1["mt0/ccm"][headline].fResidual, ex1["mt0.015/ccm"][headline].fResidual);
+        std::printf("  max |tip| in 0-0.5 s: %.4f m (m_t = 0), %.4f m (m_t = 0.015 kg)\n",
+                    ex1["mt0/ccm"][headline].tipMaxFirstPulse,
+                    ex1["mt0.015/ccm"][headline].tipMaxFirstPulse);
+        std::printf("\n%zu simulations in %.1f s wall. Results in %s\n", jobs.size(), wallTotal,
+                    out.string().c_str());
+        return ok ? 0 : 1;
+    } catch (const std::exception& e) {
+        std::cerr << "paper_validation: " << e.what() << "\n";
+        return 2;
+    }
+}
