@@ -55,14 +55,17 @@ void Beam::setQDot(State& s, const Vector& qd) const {
     guts_->setQ(s, index_, toEigen(qd), true);
 }
 
+Vector Beam::getFEDeformation(const State& s) const {
+    return toSimTK(getModel().toFE(guts_->q(s, index_)));
+}
 double Beam::getTipDeflection(const State& s) const {
-    return getModel().displacement(guts_->q(s, index_), getModel().length())[1];
+    return getModel().displacement(getModel().toFE(guts_->q(s, index_)), getModel().length())[1];
 }
 double Beam::getTipAxialDisplacement(const State& s) const {
-    return getModel().displacement(guts_->q(s, index_), getModel().length())[0];
+    return getModel().displacement(getModel().toFE(guts_->q(s, index_)), getModel().length())[0];
 }
 double Beam::getTipSlope(const State& s) const {
-    return getModel().slope(guts_->q(s, index_), getModel().length());
+    return getModel().slope(getModel().toFE(guts_->q(s, index_)), getModel().length());
 }
 
 Vec2 Beam::getDisplacement(const State& s, double x) const {
@@ -70,7 +73,7 @@ Vec2 Beam::getDisplacement(const State& s, double x) const {
         throw std::invalid_argument("flexbeam::Beam::getDisplacement: x must lie in [0, L] = [0, " +
                                     std::to_string(getModel().length()) + "] m, got " +
                                     std::to_string(x));
-    const Eigen::Vector2d u = getModel().displacement(guts_->q(s, index_), x);
+    const Eigen::Vector2d u = getModel().displacement(getModel().toFE(guts_->q(s, index_)), x);
     return {u[0], u[1]};
 }
 

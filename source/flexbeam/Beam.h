@@ -37,10 +37,14 @@ public:
     /** X_BF: the root frame F in the hub body frame. */
     const SimTK::Transform& getRootFrameInHub() const;
 
-    /** Deformation coordinates q (size getModel().numDofs(), m and rad). */
+    /** Generalized deformation coordinates (size getModel().numCoordinates()):
+    the FE DOFs q (m and rad, order in BeamModel.h) or, with modal
+    reduction, the modal coordinates eta (q = Phi eta). */
     SimTK::Vector getQ(const SimTK::State& state) const;
-    /** Their rates qd (m/s, rad/s). */
+    /** Their rates. */
     SimTK::Vector getQDot(const SimTK::State& state) const;
+    /** The FE DOFs q = Phi eta (= getQ() without modal reduction). */
+    SimTK::Vector getFEDeformation(const SimTK::State& state) const;
     void setQ(SimTK::State& state, const SimTK::Vector& q) const;
     void setQDot(SimTK::State& state, const SimTK::Vector& qd) const;
 

@@ -65,6 +65,32 @@ struct BeamSection {
     double bendingStiffness = 0;
 };
 
+/** Modal reduction: q = Phi eta with k mass-normalized modes of the FE beam
+(tip mass included), so that the beam has k coordinates instead of the
+numDofs() FE DOFs. The FE model stays the source of truth: every operator is
+projected (Galerkin), and outputs are computed from q = Phi eta.
+
+Which basis: the default, fixed-interface normal modes of the non-rotating
+beam (K phi = omega^2 M phi), is right when the hub's spin is small against
+the first frequency or varies a lot. Modes of the beam spinning at a
+reference rate (spinRate, stiffness K + Omega^2 (r D0 + D1 - M), CCM) are
+better when the beam spins near a known steady rate, where the centrifugally
+stiffened mode shapes differ from the clamped ones. */
+struct ModalOptions {
+    /** Use the reduction. */
+    bool enabled = false;
+    /** Number of modes k, 1 <= k <= numDofs(); or set cutoffFrequency. */
+    int numModes = 0;
+    /** Keep every mode below this frequency, rad/s (> 0); NaN: use numModes. */
+    double cutoffFrequency = std::numeric_limits<double>::quiet_NaN();
+    /** Reference spin rate Omega about z_F for the basis, rad/s; 0: the
+    non-rotating modes. */
+    double spinRate = 0;
+    /** Distance r of F's origin from the reference spin axis, m (>= 0), along
+    -x_F (the paper's hub radius r_A). */
+    double spinRadius = 0;
+};
+
 /** Everything about a beam except its section and where it is attached. */
 struct BeamOptions {
     /** Undeformed length L, m; must be > 0. */
@@ -110,6 +136,8 @@ struct BeamOptions {
     longer describes the beam (the TLM above its critical spin rate, for
     instance, diverges). */
     double divergenceLimit = std::numeric_limits<double>::quiet_NaN();
+    /** Optional modal reduction (default off: all FE DOFs). */
+    ModalOptions modal;
 };
 
 /** Checks @p section and @p options; throws std::invalid_argument naming the
@@ -137,18 +165,21 @@ struct PointMass {
 against the shape functions: the building blocks of eqs (18)-(23) and
 (A.1)-(A.7). The geometric matrices D0, D1 (eq. 22) are assembled banded with
 the swapped integration order int c(x) q^T S(x) q dx = int C(s) w2'(s)^2 ds,
-C(s) = int_s^L c(x) dx (+ point masses beyond s). */
-struct MassMoments {
+C(s) = int_s^L c(x) dx (+ point masses beyond s). Mat is BandMatrix for the
+FE model and a dense k x k matrix for a modally reduced one. */
+template <class Mat>
+struct MassMomentsT {
     double mass = 0;         ///< int mu dx, kg
     double firstMoment = 0;  ///< int mu x dx, kg m
     double secondMoment = 0; ///< int mu x^2 dx, kg m^2 (J_i about F's origin)
     Eigen::VectorXd u01, u02, u11, u12; ///< eq. (21): int mu N_k, int mu x N_k
-    BandMatrix m11, m22, m12;           ///< int mu N1^T N1, N2^T N2, N1^T N2 (= R)
-    BandMatrix d0, d1;                  ///< eq. (22) (zero for the TLM)
-    BandMatrix mass_qq;                 ///< m11 + m22 + rotary term (eq. 19)
+    Mat m11, m22, m12;                  ///< int mu N1^T N1, N2^T N2, N1^T N2 (= R)
+    Mat d0, d1;                         ///< eq. (22) (empty for the TLM)
+    Mat mass_qq;                        ///< m11 + m22 + rotary term (eq. 19)
     double rotaryInertia = 0;           ///< J_t about z at the tip body, kg m^2
     Eigen::VectorXd slopeRow;           ///< psi(L_t) = slopeRow . q (rotary term)
 };
+using MassMoments = MassMomentsT<BandMatrix>;
 
 /** Inertia of a mass distribution at a given deformation, to second order:
 first mass moment c, rotational inertia about F's origin, and the coupling
@@ -198,13 +229,45 @@ struct DissipationBreakdown {
     double total() const { return rayleigh + linearDrag + quadraticDrag; }
 };
 
+namespace detail {
+/** Everything the equations of motion need, in one coordinate system: the
+FE DOFs (Mat = BandMatrix) or the modal coordinates (Mat = dense). */
+template <class Mat, class Factor>
+struct Operators {
+    MassMomentsT<Mat> inertia;   ///< beam + tip mass (+ rotary inertia)
+    MassMomentsT<Mat> unitLine;  ///< unit line density: linear drag
+    std::vector<MassMomentsT<Mat>> dragStations; ///< hat densities: quadratic drag
+    Mat stiffness;               ///< K (eq. 20)
+    Mat beamMass;                ///< rho-only M for Rayleigh b1 (eq. 35)
+    Factor massFactor;           ///< factored inertia.mass_qq
+};
+/** Dense Cholesky with the BandCholesky interface. */
+struct DenseCholesky {
+    Eigen::MatrixXd l;
+    DenseCholesky() = default;
+    explicit DenseCholesky(const Eigen::MatrixXd& a);
+    Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
+    Eigen::MatrixXd solve(const Eigen::MatrixXd& b) const;
+};
+using FeOperators = Operators<BandMatrix, BandCholesky>;
+using ModalOperators = Operators<Eigen::MatrixXd, DenseCholesky>;
+} // namespace detail
+
 /** A finite-element beam: mesh, assembled constant operators and the
 evaluation of its equations of motion for a given motion of its root frame.
-Immutable after construction. */
+Immutable after construction.
+
+Coordinates. The beam's generalized coordinates x (size numCoordinates())
+are the FE DOFs q, or, with modal reduction (BeamOptions::modal), the modal
+coordinates eta with q = Phi eta (units m sqrt(kg): the modes are
+mass-normalized). Functions documented "generalized" take and return x;
+functions documented "FE" work on q. toFE() maps x to q. */
 class BeamModel {
 public:
-    /** Validates the input (see validateBeamInput) and assembles the mesh and
-    the constant operators; M is factored once here. */
+    /** Validates the input (see validateBeamInput), assembles the mesh and
+    the constant operators, factors M once and, with modal reduction, builds
+    the basis and projects every operator (after which the right-hand side
+    costs O(k^2), independent of n). */
     BeamModel(const BeamSection& section, const BeamOptions& options);
 
     const BeamSection& section() const { return section_; }
@@ -213,112 +276,135 @@ public:
     int numElements() const { return int(nodes_.size()) - 1; }
     /** 3 with axial DOFs (w1, w2, psi), else 2 (w2, psi). */
     int dofsPerNode() const { return options_.axialDofs ? 3 : 2; }
-    /** Size of q: numElements() * dofsPerNode(). */
+    /** Number of FE DOFs: numElements() * dofsPerNode(). */
     int numDofs() const { return numElements() * dofsPerNode(); }
+    /** Number of generalized coordinates: k with modal reduction, else numDofs(). */
+    int numCoordinates() const { return isReduced() ? int(basis_.cols()) : numDofs(); }
+    bool isReduced() const { return options_.modal.enabled; }
+    /** The modal basis Phi (numDofs() x k, mass-normalized); empty if not reduced. */
+    const Eigen::MatrixXd& modalBasis() const { return basis_; }
+    /** Frequencies of the kept modes, rad/s (of the reference-spin stiffness
+    when ModalOptions::spinRate != 0); empty if not reduced. */
+    const Eigen::VectorXd& modalFrequencies() const { return modalFrequencies_; }
+    /** q = Phi x (or x itself without reduction). */
+    Eigen::VectorXd toFE(const Eigen::VectorXd& x) const;
+    /** Generalized coordinates closest to FE DOFs q in the mass norm:
+    eta = Phi^T M q (or q itself without reduction). */
+    Eigen::VectorXd fromFE(const Eigen::VectorXd& q) const;
+
     /** Undeformed node positions x_0 = 0 < ... < x_n = L, m. */
     const std::vector<double>& nodes() const { return nodes_; }
     /** Tip-mass position L_t, m. */
     double tipMassPosition() const { return tipX_; }
 
     enum class Dof { Axial = 0, Transverse = 1, Slope = 2 };
-    /** Global index of DOF @p d at @p node (1..n); -1 for node 0 (clamped) or
-    an axial DOF when axial DOFs are off. */
+    /** FE index of DOF @p d at @p node (1..n); -1 for node 0 (clamped) or an
+    axial DOF when axial DOFs are off. */
     int dofIndex(int node, Dof d) const;
 
     /** Shape functions at undeformed position x in [0, L]. */
     ElementShape shapeAt(double x) const;
 
-    /** Inertia of beam plus tip mass (and tip rotary inertia). */
-    const MassMoments& inertia() const { return inertia_; }
-    /** Unit line density over the beam (no tip): the linear-drag operators. */
-    const MassMoments& unitLine() const { return unitLine_; }
-    /** Stiffness K, eq. (20), banded. */
-    const BandMatrix& stiffness() const { return stiffness_; }
-    /** Mass matrix M = M_qq (eqs 19, A.3 and the rotary term), banded SPD. */
-    const BandMatrix& mass() const { return inertia_.mass_qq; }
-    const BandCholesky& massFactor() const { return massFactor_; }
-    /** The beam's own consistent mass matrix (eq. 19, no tip mass); assembled
-    only when Rayleigh b1 > 0 (empty otherwise). */
-    const BandMatrix& beamMass() const { return beamMass_; }
+    /** FE inertia moments of beam plus tip mass (and tip rotary inertia). */
+    const MassMoments& inertia() const { return fe_.inertia; }
+    /** FE stiffness K, eq. (20), banded. */
+    const BandMatrix& stiffness() const { return fe_.stiffness; }
+    /** FE mass matrix M = M_qq (eqs 19, A.3 and the rotary term), banded SPD. */
+    const BandMatrix& mass() const { return fe_.inertia.mass_qq; }
+    const BandCholesky& massFactor() const { return fe_.massFactor; }
 
-    /** Assembles the moments of an arbitrary distribution: line density
-    @p lineDensity(x) (may be empty: none) plus @p points. Exact for
-    polynomial densities up to degree 2; used at run time for the
-    velocity-weighted quadratic drag. */
+    /** Assembles the FE moments of an arbitrary distribution: line density
+    @p lineDensity(x) (may be empty: none) plus @p points. Exact for line
+    densities that are polynomials of degree <= 2 between consecutive
+    @p densityBreaks (and element nodes). */
     MassMoments assembleMoments(const std::function<double(double)>& lineDensity,
-                                const std::vector<PointMass>& points,
-                                double rotaryInertia = 0) const;
+                                const std::vector<PointMass>& points, double rotaryInertia = 0,
+                                const std::vector<double>& densityBreaks = {}) const;
 
-    /** Inertia of @p mm at deformation @p q, to second order. */
+    /** FE: inertia of @p mm at deformation @p q, to second order. */
     InertiaAtQ inertiaAt(const MassMoments& mm, const Eigen::VectorXd& q) const;
-
-    /** Evaluates the equations of motion. @p gravityInF is only needed for
-    drag-free bookkeeping: gravity enters through A = (alpha, a - g). */
-    BeamDynamics evaluate(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                          const FrameMotion& V) const;
-
-    /** Generalized momentum of distribution @p mm: returns (p_q, P) with
-    p_q = dT2/dqd and P = (angular momentum about F's origin; linear
-    momentum), in F. T2 = (p_q . qd + P . V) / 2. */
+    /** FE: generalized momentum of distribution @p mm: (p_q, P) with p_q =
+    dT2/dqd and P = (angular momentum about F's origin; linear momentum), in F. */
     std::pair<Eigen::VectorXd, Vector6d> momentum(const MassMoments& mm,
                                                   const Eigen::VectorXd& q,
                                                   const Eigen::VectorXd& qd,
                                                   const FrameMotion& V) const;
 
-    /** Kinetic energy of beam and tip (second order, eq. 16 and A), J. */
-    double kineticEnergy(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                         const FrameMotion& V) const;
-    /** Strain energy 1/2 q^T K q, eq. (17), J. */
-    double strainEnergy(const Eigen::VectorXd& q) const;
-    /** Spatial momentum of beam and tip about F's origin, in F (angular;
-    linear), kg m^2/s and kg m/s. */
-    Vector6d spatialMomentum(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                             const FrameMotion& V) const;
-    /** First mass moment c = int mu p dx of beam and tip (second order), in F,
-    kg m: the mass centre is c / totalMass(). */
-    Eigen::Vector3d firstMassMoment(const Eigen::VectorXd& q) const;
-    double totalMass() const { return inertia_.mass; }
+    /** Generalized: evaluates the equations of motion (see BeamDynamics). */
+    BeamDynamics evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xd,
+                          const FrameMotion& V) const;
+    /** Generalized momentum of beam and tip: (dT2/dxd, P), P as in momentum(). */
+    std::pair<Eigen::VectorXd, Vector6d> generalizedMomentum(const Eigen::VectorXd& x,
+                                                             const Eigen::VectorXd& xd,
+                                                             const FrameMotion& V) const;
+    /** Generalized mass and stiffness products M x, K x. */
+    Eigen::VectorXd multiplyByMass(const Eigen::VectorXd& x) const;
+    Eigen::VectorXd multiplyByStiffness(const Eigen::VectorXd& x) const;
+    /** Generalized coupling columns E(x) = (alpha_z, a_x, a_y) columns. */
+    Eigen::Matrix<double, Eigen::Dynamic, 3> couplingColumns(const Eigen::VectorXd& x) const;
 
-    /** Power dissipated by Rayleigh damping and air drag (>= 0), W. */
-    DissipationBreakdown dissipation(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+    /** Generalized: kinetic energy of beam and tip (second order, eq. 16), J. */
+    double kineticEnergy(const Eigen::VectorXd& x, const Eigen::VectorXd& xd,
+                         const FrameMotion& V) const;
+    /** Generalized: strain energy 1/2 x^T K x, eq. (17), J. */
+    double strainEnergy(const Eigen::VectorXd& x) const;
+    /** Generalized: spatial momentum of beam and tip about F's origin, in F
+    (angular; linear), kg m^2/s and kg m/s. */
+    Vector6d spatialMomentum(const Eigen::VectorXd& x, const Eigen::VectorXd& xd,
+                             const FrameMotion& V) const;
+    /** Generalized: first mass moment c = int mu p dx of beam and tip (second
+    order), in F, kg m; the mass centre is c / totalMass(). */
+    Eigen::Vector3d firstMassMoment(const Eigen::VectorXd& x) const;
+    double totalMass() const { return fe_.inertia.mass; }
+    /** Generalized: power dissipated by Rayleigh damping and drag (>= 0), W. */
+    DissipationBreakdown dissipation(const Eigen::VectorXd& x, const Eigen::VectorXd& xd,
                                      const FrameMotion& V) const;
 
-    /** Deformation (u1, u2) at undeformed position x in [0, L], in F, m;
+    /** FE: deformation (u1, u2) at undeformed position x in [0, L], in F, m;
     u1 includes the foreshortening w_c in the CCM. O(number of elements). */
     Eigen::Vector2d displacement(const Eigen::VectorXd& q, double x) const;
-    /** Slope psi = dw2/dx at x, rad. */
+    /** FE: slope psi = dw2/dx at x, rad. */
     double slope(const Eigen::VectorXd& q, double x) const;
 
     /** The divergence limit in use, m (BeamOptions::divergenceLimit or L). */
     double divergenceLimit() const;
-    /** limit - max nodal |w2|, m: negative once the beam has diverged. */
+    /** FE: limit - max nodal |w2|, m: negative once the beam has diverged. */
     double divergenceMargin(const Eigen::VectorXd& q) const;
-    /** Empty if @p q, @p qd are finite and every nodal transverse deflection
-    is below limit * (1 - slack); otherwise a sentence saying what diverged. */
+    /** FE: empty if @p q, @p qd are finite and every nodal transverse
+    deflection is below limit * (1 - slack); otherwise a sentence saying what
+    diverged. */
     std::string checkDivergence(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                 double slack = 0) const;
 
-    /** Static deflection shape under a transverse tip force (solves K q = F),
-    scaled so that w2(L) = @p tipDeflection (m). */
+    /** Generalized: the static deflection shape under a transverse tip force
+    (K q = F), scaled so that w2(L) = @p tipDeflection (m); with modal
+    reduction its mass-norm projection, rescaled to the same tip deflection. */
     Eigen::VectorXd staticTipLoadShape(double tipDeflection) const;
-    /** Clamped-free natural frequencies of the non-rotating beam with its tip
-    mass, rad/s, ascending (dense eigen-solve: a diagnostic, O(n^3)). */
+    /** Clamped-free natural frequencies of the non-rotating FE beam with its
+    tip mass, rad/s, ascending (dense eigen-solve: a diagnostic, O(n^3)). */
     Eigen::VectorXd naturalFrequencies() const;
+    /** Integrator weights 1/(unit change) for z = (x, xd): a deflection of
+    deflectionScale (a slope of deflectionScale/L) and rates of those times the
+    first clamped frequency are equally significant. */
+    Eigen::VectorXd stateWeights() const;
+
+    /** Number of stations of the piecewise-linear speed factor of the
+    quadratic drag (eq. 41): exact when the rigid speed varies linearly along
+    the beam, as for any rotation about an axis normal to the beam's plane. */
+    static constexpr int kDragStations = 9;
 
 private:
     BeamSection section_;
     BeamOptions options_;
     std::vector<double> nodes_;
     double tipX_ = 0;
-    MassMoments inertia_;
-    MassMoments unitLine_;
-    BandMatrix stiffness_;
-    BandCholesky massFactor_;
-    BandMatrix beamMass_; // rho-only mass matrix, for Rayleigh b1 (eq. 35)
+    detail::FeOperators fe_;
+    detail::ModalOperators modal_;
+    Eigen::MatrixXd basis_;
+    Eigen::VectorXd modalFrequencies_;
 
     int elementOf(double x) const;
-    void addQuadraticDrag(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                          const FrameMotion& V, Eigen::VectorXd& fq, Vector6d& W) const;
+    void buildModalBasis();
 };
 
 } // namespace flexbeam

@@ -134,7 +134,7 @@ int BeamSubsystem::Guts::addBeam(BeamRecord record) {
 
 Eigen::VectorXd BeamSubsystem::Guts::q(const State& s, int b) const {
     const Vector& z = getZ(s);
-    const int n = beams_[b].model->numDofs();
+    const int n = beams_[b].model->numCoordinates();
     Eigen::VectorXd r(n);
     for (int i = 0; i < n; ++i) r[i] = z[zOffset_[b] + i];
     return r;
@@ -142,18 +142,18 @@ Eigen::VectorXd BeamSubsystem::Guts::q(const State& s, int b) const {
 
 Eigen::VectorXd BeamSubsystem::Guts::qd(const State& s, int b) const {
     const Vector& z = getZ(s);
-    const int n = beams_[b].model->numDofs();
+    const int n = beams_[b].model->numCoordinates();
     Eigen::VectorXd r(n);
     for (int i = 0; i < n; ++i) r[i] = z[zOffset_[b] + n + i];
     return r;
 }
 
 void BeamSubsystem::Guts::setQ(State& s, int b, const Eigen::VectorXd& v, bool rates) const {
-    const int n = beams_[b].model->numDofs();
+    const int n = beams_[b].model->numCoordinates();
     if (v.size() != n) {
         std::ostringstream os;
         os << "flexbeam::Beam::" << (rates ? "setQDot" : "setQ") << ": expected " << n
-           << " values (numDofs), got " << v.size();
+           << " values (BeamModel::numCoordinates()), got " << v.size();
         throw std::invalid_argument(os.str());
     }
     for (int i = 0; i < n; ++i)
@@ -205,14 +205,16 @@ SpatialVec BeamSubsystem::Guts::momentumInGround(const State& s, int b) const {
 double BeamSubsystem::Guts::divergenceMargin(const State& s) const {
     double margin = std::numeric_limits<double>::infinity();
     for (int b = 0; b < numBeams(); ++b)
-        margin = std::min(margin, beams_[b].model->divergenceMargin(q(s, b)));
+        margin = std::min(margin, beams_[b].model->divergenceMargin(
+                                      beams_[b].model->toFE(q(s, b))));
     return margin;
 }
 
 std::string BeamSubsystem::Guts::describeDivergence(const State& s) const {
     for (int b = 0; b < numBeams(); ++b) {
         // At the event the deflection sits on the limit: a hair of slack.
-        const std::string why = beams_[b].model->checkDivergence(q(s, b), qd(s, b), 1e-6);
+        const BeamModel& m = *beams_[b].model;
+        const std::string why = m.checkDivergence(m.toFE(q(s, b)), m.toFE(qd(s, b)), 1e-6);
         if (!why.empty()) {
             std::ostringstream os;
             os << "flexbeam::Beam " << b << " diverged at t = " << s.getTime() << " s: " << why;
@@ -253,7 +255,7 @@ int BeamSubsystem::Guts::realizeSubsystemTopologyImpl(State& s) const {
                                    std::to_string(int(r.hub)) +
                                    " is not a body of this system's matter subsystem");
         zOffset_.push_back(nz);
-        nz += 2 * r.model->numDofs();
+        nz += 2 * r.model->numCoordinates();
         int slot = -1;
         for (std::size_t h = 0; h < hubs_.size(); ++h)
             if (hubs_[h] == r.hub) slot = int(h);
@@ -281,29 +283,12 @@ int BeamSubsystem::Guts::realizeSubsystemInstanceImpl(const State& s) const {
             throw std::logic_error(os.str());
         }
     }
-    // Z weights: 1/(unit change). A deflection of deflectionScale, a slope of
-    // deflectionScale/L and rates of those times the first clamped frequency
-    // are equally significant. Setting weights needs a writable State; the
-    // weights only invalidate Stage::Report.
+    // Z weights (BeamModel::stateWeights()). Setting them needs a writable
+    // State; they only invalidate Stage::Report.
     Vector& zw = const_cast<State&>(s).updZWeights(getMySubsystemIndex());
     for (int b = 0; b < numBeams(); ++b) {
-        const BeamModel& m = *beams_[b].model;
-        const double L = m.length();
-        const double delta =
-            std::isnan(m.options().deflectionScale) ? 0.01 * L : m.options().deflectionScale;
-        const double w1 = 3.516 * std::sqrt(m.section().bendingStiffness /
-                                            (m.section().massPerLength * L * L * L * L));
-        const int n = m.numDofs();
-        for (int node = 1; node <= m.numElements(); ++node) {
-            for (BeamModel::Dof d :
-                 {BeamModel::Dof::Axial, BeamModel::Dof::Transverse, BeamModel::Dof::Slope}) {
-                const int i = m.dofIndex(node, d);
-                if (i < 0) continue;
-                const double unit = d == BeamModel::Dof::Slope ? delta / L : delta;
-                zw[zOffset_[b] + i] = 1.0 / unit;
-                zw[zOffset_[b] + n + i] = 1.0 / (unit * w1);
-            }
-        }
+        const Eigen::VectorXd w = beams_[b].model->stateWeights();
+        for (int i = 0; i < int(w.size()); ++i) zw[zOffset_[b] + i] = w[i];
     }
     return 0;
 }
@@ -415,7 +400,7 @@ int BeamSubsystem::Guts::calcDecorativeGeometryAndAppendImpl(
     for (int b = 0; b < numBeams(); ++b) {
         const BeamRecord& r = beams_[b];
         const BeamModel& m = *r.model;
-        const Eigen::VectorXd qb = q(s, b);
+        const Eigen::VectorXd qb = m.toFE(q(s, b));
         const int samples = 4 * m.numElements();
         Vec3 prev = r.X_BF * Vec3(0);
         for (int k = 1; k <= samples; ++k) {
