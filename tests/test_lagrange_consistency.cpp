@@ -20,6 +20,8 @@ struct Case {
     DeformationModel model;
     bool axial;
     double tipMass, tipPosition, tipInertia;
+    int modes = 0;          // modal reduction: k (0: full FE model)
+    double spinRate = 0;    // reference spin of the modal basis, rad/s
 };
 
 BeamModel makeModel(const Case& c) {
@@ -31,6 +33,12 @@ BeamModel makeModel(const Case& c) {
     o.tipMass = c.tipMass;
     o.tipMassPosition = c.tipPosition;
     o.tipRotaryInertia = c.tipInertia;
+    if (c.modes > 0) {
+        o.modal.enabled = true;
+        o.modal.numModes = c.modes;
+        o.modal.spinRate = c.spinRate;
+        o.modal.spinRadius = 0.1;
+    }
     BeamSection s;
     s.massPerLength = 0.7;
     s.axialStiffness = 2.0e3;
@@ -134,13 +142,15 @@ class Consistency : public ::testing::TestWithParam<Case> {};
 
 TEST_P(Consistency, SecondOrderKineticEnergyIsTheExpansionOfTheExactOne) {
     const BeamModel m = makeModel(GetParam());
-    const int n = m.numDofs();
-    const Eigen::VectorXd q = randomVector(n, 0.2, 1), qd = randomVector(n, 0.5, 2);
+    const int n = m.numCoordinates();
+    // Generalized coordinates scaled so that the FE deformation is O(0.2).
+    const double scale = m.isReduced() ? 0.2 / m.modalBasis().cwiseAbs().maxCoeff() : 0.2;
+    const Eigen::VectorXd q = randomVector(n, scale, 1), qd = randomVector(n, 2.5 * scale, 2);
     const FrameMotion V = someMotion();
     double previous = 0;
     for (double eps : {0.04, 0.02, 0.01}) {
         const double t2 = m.kineticEnergy(eps * q, eps * qd, V);
-        const double te = exactKineticEnergy(m, eps * q, eps * qd, V);
+        const double te = exactKineticEnergy(m, m.toFE(eps * q), m.toFE(eps * qd), V);
         const double diff = std::abs(t2 - te);
         if (previous > 0) {
             // Third order: halving eps divides the difference by ~8 (2^3; the
@@ -157,15 +167,18 @@ TEST_P(Consistency, SecondOrderKineticEnergyIsTheExpansionOfTheExactOne) {
     }
     // At zero deformation both are the rigid-body energy.
     const Eigen::VectorXd z = Eigen::VectorXd::Zero(n);
-    EXPECT_NEAR(m.kineticEnergy(z, z, V), exactKineticEnergy(m, z, z, V), 1e-12);
+    EXPECT_NEAR(m.kineticEnergy(z, z, V),
+                exactKineticEnergy(m, Eigen::VectorXd::Zero(m.numDofs()),
+                                   Eigen::VectorXd::Zero(m.numDofs()), V),
+                1e-12);
 }
 
 TEST_P(Consistency, MomentaAreDerivativesOfTheKineticEnergy) {
     const BeamModel m = makeModel(GetParam());
-    const int n = m.numDofs();
+    const int n = m.numCoordinates();
     const Eigen::VectorXd q = randomVector(n, 0.05, 3), qd = randomVector(n, 0.3, 4);
     const FrameMotion V = someMotion();
-    const auto [pq, P] = m.momentum(m.inertia(), q, qd, V);
+    const auto [pq, P] = m.generalizedMomentum(q, qd, V);
     const double h = 1e-6;
     for (int j = 0; j < n; ++j) {
         Eigen::VectorXd a = qd, b = qd;
@@ -185,7 +198,7 @@ TEST_P(Consistency, MomentaAreDerivativesOfTheKineticEnergy) {
 
 TEST_P(Consistency, EquationsAreLagrangeAndEulerPoincareOfTheSecondOrderEnergy) {
     const BeamModel m = makeModel(GetParam());
-    const int n = m.numDofs();
+    const int n = m.numCoordinates();
     const Eigen::VectorXd q = randomVector(n, 0.05, 5), qd = randomVector(n, 0.3, 6);
     const Eigen::VectorXd qdd = randomVector(n, 2.0, 7);
     const FrameMotion V = someMotion();
@@ -201,7 +214,7 @@ TEST_P(Consistency, EquationsAreLagrangeAndEulerPoincareOfTheSecondOrderEnergy) 
         FrameMotion Ve;
         Ve.omega = V.omega + e * Vdot.omega;
         Ve.velocity = V.velocity + e * Vdot.velocity;
-        return m.momentum(m.inertia(), q + e * qd + 0.5 * e * e * qdd, qd + e * qdd, Ve);
+        return m.generalizedMomentum(q + e * qd + 0.5 * e * e * qdd, qd + e * qdd, Ve);
     };
     const double e = 1e-4;
     const auto [pqp, Pp] = along(e);
@@ -220,20 +233,18 @@ TEST_P(Consistency, EquationsAreLagrangeAndEulerPoincareOfTheSecondOrderEnergy) 
     const Eigen::VectorXd qddModel = d.accelerations(A);
     // q equations: d/dt dT/dqd - dT/dq = M (qdd - qdd(A)) - K q.
     const Eigen::VectorXd lhs = dpq - dTdq;
-    const Eigen::VectorXd rhs = m.mass() * Eigen::VectorXd(qdd - qddModel) - m.stiffness() * q;
+    const Eigen::VectorXd rhs = m.multiplyByMass(qdd - qddModel) - m.multiplyByStiffness(q);
     EXPECT_LT((lhs - rhs).norm(), 1e-6 * (1 + rhs.norm())) << "lhs " << lhs.transpose()
                                                            << "\nrhs " << rhs.transpose();
     // Hub: dH/dt + w x H + v x P = -W, dP/dt + w x P = -F, with qdd arbitrary.
-    const auto [pq0, P0] = m.momentum(m.inertia(), q, qd, V);
+    const auto [pq0, P0] = m.generalizedMomentum(q, qd, V);
     const Eigen::Vector3d H = P0.head<3>(), L = P0.tail<3>();
     Vector6d reaction;
     reaction.head<3>() = dP.head<3>() + V.omega.cross(H) + V.velocity.cross(L);
     reaction.tail<3>() = dP.tail<3>() + V.omega.cross(L);
-    const InertiaAtQ it = m.inertiaAt(m.inertia(), q);
+    const Eigen::Matrix<double, Eigen::Dynamic, 3> E = m.couplingColumns(q);
     Vector6d expected = -(d.W0 + d.Lambda * A);
-    expected[2] += it.eAz.dot(qdd - qddModel);
-    expected[3] += it.eAx.dot(qdd - qddModel);
-    expected[4] += it.eAy.dot(qdd - qddModel);
+    expected.segment<3>(2) += E.transpose() * (qdd - qddModel);
     EXPECT_LT((reaction - expected).norm(), 1e-6 * (1 + expected.norm()))
         << "reaction " << reaction.transpose() << "\nexpected " << expected.transpose();
 }
@@ -245,7 +256,11 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{DeformationModel::CCM, true, 0.3, 0.9, 0.002},
                       Case{DeformationModel::CCM, false, 0.3, 1.2, 0.002},
                       Case{DeformationModel::TLM, false, 0.3, 1.2, 0},
-                      Case{DeformationModel::TLM, true, 0.3, 0.9, 0.002}));
+                      Case{DeformationModel::TLM, true, 0.3, 0.9, 0.002},
+                      // Modally reduced: 4 non-rotating modes; 3 modes spinning at 5 rad/s.
+                      Case{DeformationModel::CCM, true, 0.3, 0.9, 0.002, 4, 0.0},
+                      Case{DeformationModel::CCM, false, 0.3, 1.2, 0.002, 3, 5.0},
+                      Case{DeformationModel::TLM, true, 0.3, 1.2, 0.0, 4, 0.0}));
 
 TEST(QuadraticDrag, AtZeroDeformationMatchesPaperMatrices42To45) {
     // Planar spin theta_dot about the hub axis, F at radius rA, no axial DOFs:
