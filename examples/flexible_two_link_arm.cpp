@@ -72,8 +72,8 @@ int main(int argc, char** argv) {
                             shoulder.getAngle(s), elbow.getAngle(s),
                             1000 * upper.getTipDeflection(s), 1000 * fore.getTipDeflection(s));
         }
-        std::printf("calcAcceleration calls per realization: %d (1 + 6 x 2 hub bodies)\n",
-                    beams.getNumAccelerationCallsPerRealization());
+        std::printf("calcAcceleration calls per realization: %d (no constraints: Phi = J M^-1 J^T)\n",
+                    beams.getNumForwardDynamicsCalls(ts.getState()));
         std::printf("max |E - E0| = %.2e J of %.4f J\n", maxDrift, std::abs(E0));
         // Energy is conserved to about the integrator accuracy.
         return maxDrift < 1e-5 * std::max(1.0, std::abs(E0)) ? 0 : 1;

@@ -87,6 +87,7 @@ TEST(HubRepresentations, FreeHubHeldByConstraintsMovesLikeAPin) {
         maxRate = std::max(maxRate,
                            std::abs(hub.getBodyAngularVelocity(st)[2] - pin.rate[k - 1]));
     }
+    EXPECT_EQ(beams.getNumForwardDynamicsCalls(ts.getState()), 1 + 6); // probed: constrained
     std::printf("Free+constraints vs Pin: max tip diff %.2e m, max rate diff %.2e rad/s\n",
                 maxTip, maxRate);
     EXPECT_LT(maxTip, 1e-8);
@@ -208,7 +209,7 @@ TEST(MultipleBeams, BeamsOnTwoBodiesOfAChainAreCoupledExactly) {
     };
     const double E0 = energy(ts.getState()), L0 = Lz(ts.getState());
     ts.stepTo(0.3);
-    EXPECT_EQ(beams.getNumAccelerationCallsPerRealization(), 1 + 6 * 2);
+    EXPECT_EQ(beams.getNumForwardDynamicsCalls(ts.getState()), 1); // no constraints: J M^-1 J^T
     EXPECT_LT(std::abs(energy(ts.getState()) - E0), 10 * accuracy * E0);
     EXPECT_LT(std::abs(Lz(ts.getState()) - L0), 10 * accuracy * std::abs(L0));
     EXPECT_GT(std::abs(link2.getRate(ts.getState()) + 6.0), 1e-3);

@@ -161,6 +161,44 @@ def main():
         t, tip, _ = load(out, f"ex2_{key}_n{n}")
         windows[key] = {w: spectrum_peak(t, tip, 0, w, 0.2, 3.0) for w in (5, 10, 20)}
 
+    # ------------------------------------------------------- modal reduction
+    modal, modal2 = s.get("modal"), s.get("modal_example2")
+    if modal:
+        plt.figure(figsize=(7, 4))
+        t, tip, _ = load(out, f"ex1_mt0.015_ccm_n{n}")
+        plt.plot(t, 1000 * tip, "-", color="k", lw=1.5, label=f"FEM, n = {n}")
+        for k, style in ((1, "--"), (3, ":")):
+            t, tip, _ = load(out, f"ex1_modal_k{k}")
+            plt.plot(t, 1000 * tip, style, lw=1.2, label=f"{k} clamped-mass mode{'s' if k > 1 else ''}")
+        plt.xlim(0, 0.5)
+        plt.xlabel("time [s]")
+        plt.ylabel("tip deflection [mm]")
+        plt.title("Example 4.1, $m_t$ = 0.015 kg: modal models vs FEM (paper Fig. 5)")
+        plt.legend()
+        plt.grid(alpha=0.3)
+        plt.tight_layout()
+        plt.savefig(os.path.join(figdir, "fig5_ex1_modal.png"), dpi=120)
+        plt.close()
+    if modal2:
+        plt.figure(figsize=(7, 4.5))
+        for basis, marker in (("nonrotating", "o-"), ("spinning", "s--")):
+            ks = sorted(modal2[basis], key=lambda k: int(k[1:]))
+            wall = [modal2[basis][k]["wall_s"] for k in ks]
+            err = [modal2[basis][k]["tip_rms_error_m"] for k in ks]
+            plt.loglog(wall, err, marker, label=f"{basis} modes")
+            for k, w_, e_ in zip(ks, wall, err):
+                plt.annotate(k, (w_, e_), textcoords="offset points", xytext=(4, 4), fontsize=8)
+        plt.axvline(modal2["fem"]["wall_s"], color="k", lw=0.8,
+                    label=f"FE n = {modal2['fem']['n']} (reference)")
+        plt.xlabel("wall time [s]")
+        plt.ylabel("RMS tip-deflection error vs FE [m]")
+        plt.title("Example 4.2 (CCM, damped, 20 s): modal reduction trade-off")
+        plt.legend()
+        plt.grid(alpha=0.3, which="both")
+        plt.tight_layout()
+        plt.savefig(os.path.join(figdir, "fig_ex2_modal_tradeoff.png"), dpi=120)
+        plt.close()
+
     # ----------------------------------------------------------------- report
     L = []
     L.append("# flexbeam validation: Yang, Hong & Yu (2003), section 4\n")
@@ -326,6 +364,54 @@ def main():
     L.append(
         "- The paper gives no numbers for this example (only figures, which agree with Yigit "
         "et al.); the table above is ours, with its mesh convergence.\n")
+    if modal and modal2:
+        L.append("## Modal reduction (q = Phi eta)\n")
+        L.append(
+            f"Same runs with the beam reduced to k mass-normalized modes of its n = {n} FE model "
+            f"(tip mass included). Example 4.1 uses the non-rotating clamped-mass modes, the "
+            f"paper's assumed-mode choice (its Fig. 5); the FE beam (n = {n}) is the reference.\n")
+        L.append("| Example 4.1, m_t = 0.015 kg | residual frequency [Hz] | RMS tip error vs FE [m] | wall [s] | steps |")
+        L.append("|---|---|---|---|---|")
+        for k in ("k1", "k2", "k3", "k5"):
+            v = modal[k]
+            L.append(f"| {k[1:]} mode{'s' if k != 'k1' else ''} | {v['f_hz']:.2f} | "
+                     f"{v['tip_rms_error_m']:.2e} | {v['wall_s']:.2f} | {v['steps']} |")
+        L.append(f"| FE, n = {n} | {modal['fem']['f_hz']:.2f} | - | {modal['fem']['wall_s']:.2f} | "
+                 f"{modal['fem']['steps']} |")
+        L.append("")
+        L.append("![modal vs FEM](figures/fig5_ex1_modal.png)\n")
+        f1, ffe = modal["k1"]["f_hz"], modal["fem"]["f_hz"]
+        dev1 = 100 * (f1 - ffe) / ffe
+        dev3 = 100 * (modal["k3"]["f_hz"] - ffe) / ffe
+        if dev1 > 10:
+            verdict = (f"The paper's claim is reproduced: one clamped-mass mode gives a much too "
+                       f"high vibration frequency ({f1:.2f} Hz against {ffe:.2f} Hz, {dev1:+.0f} %).")
+        else:
+            verdict = (
+                f"The paper's claim that one mode gives a *much* too high frequency is **not** "
+                f"reproduced: one clamped-mass mode gives {f1:.2f} Hz against the FE's {ffe:.2f} Hz "
+                f"({dev1:+.1f} %), too high as a Rayleigh-Ritz estimate must be, but close. The "
+                f"coupled mode of this light hub (J_H = 7.845e-4 kg m^2) is far from the clamped one "
+                f"(the clamped fundamental with the tip mass is {modal['fem'].get('clamped_f1_hz', float('nan')):.2f} Hz), yet hub rotation plus "
+                f"one clamped shape represents it well once the Galerkin projection keeps the full "
+                f"rigid-flexible coupling. The paper does not give its assumed-mode equations, so "
+                f"what made its one-mode model much stiffer cannot be checked.")
+        L.append(verdict + f" Three modes give {modal['k3']['f_hz']:.2f} Hz ({dev3:+.2f} %), "
+                 f"coincident with the FEM as the paper says, and five {modal['k5']['f_hz']:.2f} Hz.\n")
+        L.append("| Example 4.2, CCM damped, 20 s | nonrotating: RMS error [m] | wall [s] | spinning (3.473 rad/s): RMS error [m] | wall [s] |")
+        L.append("|---|---|---|---|---|")
+        for k in ("k1", "k2", "k3", "k5", "k8"):
+            a_, b_ = modal2["nonrotating"][k], modal2["spinning"][k]
+            L.append(f"| k = {k[1:]} | {a_['tip_rms_error_m']:.2e} | {a_['wall_s']:.2f} | "
+                     f"{b_['tip_rms_error_m']:.2e} | {b_['wall_s']:.2f} |")
+        L.append(f"| FE, n = {n} (reference) | - | {modal2['fem']['wall_s']:.2f} | - | - |")
+        L.append("")
+        L.append("![modal trade-off](figures/fig_ex2_modal_tradeoff.png)\n")
+        L.append(
+            "Wall times are measured side by side in the same run (two worker threads), so only "
+            "their ratios mean something. The reduced beam is cheaper per right-hand side "
+            "(O(k^2) instead of O(n)) and, more importantly, drops the stiff high FE modes, so "
+            "explicit integrators take far larger steps.\n")
     with open(os.path.join(out, "report.md"), "w") as f:
         f.write("\n".join(L) + "\n")
     print(f"report: {os.path.join(out, 'report.md')}, figures: {figdir}")

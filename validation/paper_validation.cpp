@@ -35,250 +35,11 @@ using flexbeam::BeamSection;
 using flexbeam::BeamSubsystem;
 using flexbeam::DeformationModel;
 
+#include "PaperExamples.h"
+
+using namespace flexbeam::validation;
+
 namespace {
-
-//------------------------------------------------------------------------------
-// Time series and their analysis
-//------------------------------------------------------------------------------
-struct Series {
-    std::vector<double> t, tip, rate;
-};
-
-struct RunResult {
-    std::string key;
-    Series series;
-    bool diverged = false;
-    std::string message;
-    double wallSeconds = 0;
-    long steps = 0;
-};
-
-// Amplitude spectrum |X(f)| of x (mean removed, Hann window, amplitude
-// normalized so that a sinusoid of amplitude a reads a) on a uniform grid.
-std::vector<std::pair<double, double>> amplitudeSpectrum(const std::vector<double>& t,
-                                                         const std::vector<double>& x,
-                                                         double t0, double fMax, double df) {
-    std::vector<double> tt, xx;
-    for (std::size_t k = 0; k < t.size(); ++k)
-        if (t[k] >= t0) {
-            tt.push_back(t[k]);
-            xx.push_back(x[k]);
-        }
-    const std::size_t n = xx.size();
-    double mean = 0;
-    for (double v : xx) mean += v;
-    mean /= double(n);
-    double wsum = 0;
-    std::vector<double> w(n);
-    for (std::size_t k = 0; k < n; ++k) {
-        w[k] = 0.5 - 0.5 * std::cos(2 * M_PI * double(k) / double(n - 1));
-        wsum += w[k];
-    }
-    std::vector<std::pair<double, double>> spec;
-    for (double f = df; f <= fMax + 1e-12; f += df) {
-        std::complex<double> s = 0;
-        for (std::size_t k = 0; k < n; ++k)
-            s += w[k] * (xx[k] - mean) * std::polar(1.0, -2 * M_PI * f * (tt[k] - tt[0]));
-        spec.emplace_back(f, 2 * std::abs(s) / wsum);
-    }
-    return spec;
-}
-
-// Peak of a spectrum within [f0, f1], refined by a parabola through the
-// three grid points around the maximum. Returns (frequency, amplitude).
-std::pair<double, double> spectralPeak(const std::vector<std::pair<double, double>>& spec,
-                                       double f0, double f1) {
-    std::size_t best = 0;
-    double a = -1;
-    for (std::size_t k = 0; k < spec.size(); ++k)
-        if (spec[k].first >= f0 && spec[k].first <= f1 && spec[k].second > a) {
-            a = spec[k].second;
-            best = k;
-        }
-    if (best == 0 || best + 1 >= spec.size()) return spec[best];
-    const double ym = spec[best - 1].second, y0 = spec[best].second, yp = spec[best + 1].second;
-    const double denom = ym - 2 * y0 + yp;
-    const double shift = denom != 0 ? 0.5 * (ym - yp) / denom : 0;
-    const double df = spec[best + 1].first - spec[best].first;
-    return {spec[best].first + shift * df, y0 - 0.25 * (ym - yp) * shift};
-}
-
-// Mean frequency from the zero crossings of (x - mean) after t0, Hz.
-double zeroCrossingFrequency(const Series& s, double t0) {
-    std::vector<double> crossings;
-    double mean = 0;
-    int count = 0;
-    for (std::size_t k = 0; k < s.t.size(); ++k)
-        if (s.t[k] >= t0) {
-            mean += s.tip[k];
-            ++count;
-        }
-    mean /= std::max(count, 1);
-    for (std::size_t k = 1; k < s.t.size(); ++k) {
-        if (s.t[k - 1] < t0) continue;
-        const double a = s.tip[k - 1] - mean, b = s.tip[k] - mean;
-        if ((a < 0) != (b < 0))
-            crossings.push_back(s.t[k - 1] + (s.t[k] - s.t[k - 1]) * a / (a - b));
-    }
-    if (crossings.size() < 3) return std::nan("");
-    return 0.5 * double(crossings.size() - 1) / (crossings.back() - crossings.front());
-}
-
-double maxAbs(const std::vector<double>& v) {
-    double m = 0;
-    for (double x : v) m = std::max(m, std::abs(x));
-    return m;
-}
-
-//------------------------------------------------------------------------------
-// The two examples as Simbody models
-//------------------------------------------------------------------------------
-
-// Hub torque tau(t) on the hub's pin (rest-to-rest pulse of Example 4.1).
-class HubTorque : public SimTK::Force::Custom::Implementation {
-public:
-    HubTorque(const SimTK::MobilizedBody& hub, std::function<double(double)> tau)
-        : hub_(hub), tau_(std::move(tau)) {}
-    void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
-                   SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const override {
-        hub_.applyOneMobilityForce(s, 0, tau_(s.getTime()), mobilityForces);
-    }
-    SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
-
-private:
-    SimTK::MobilizedBody hub_;
-    std::function<double(double)> tau_;
-};
-
-struct HubBeamRun {
-    double hubInertia, rA, rate0, tip0;
-    BeamSection section;
-    BeamOptions options;
-    std::function<double(double)> torque; // may be empty
-    std::vector<double> breakTimes;       // torque discontinuities
-    double duration, dtOut, accuracy;
-};
-
-RunResult simulate(const std::string& key, const HubBeamRun& r) {
-    const auto wall0 = std::chrono::steady_clock::now();
-    SimTK::MultibodySystem system;
-    SimTK::SimbodyMatterSubsystem matter(system);
-    SimTK::GeneralForceSubsystem forces(system);
-    BeamSubsystem beams(system); // last force subsystem
-    // The hub: a rigid body on a pin about Ground's z axis with inertia J_H
-    // (its mass and in-plane inertias play no role for a fixed pin).
-    const SimTK::Body::Rigid hubBody(SimTK::MassProperties(
-        1.0, SimTK::Vec3(0), SimTK::Inertia(r.hubInertia, r.hubInertia, r.hubInertia)));
-    SimTK::MobilizedBody::Pin hub(matter.Ground(), SimTK::Transform(), hubBody,
-                                  SimTK::Transform());
-    if (r.torque) SimTK::Force::Custom(forces, new HubTorque(hub, r.torque));
-    // The beam is clamped at radius r_A: frame F = hub frame shifted by r_A.
-    Beam beam(beams, hub, SimTK::Transform(SimTK::Vec3(r.rA, 0, 0)), r.section, r.options);
-
-    SimTK::State s = system.realizeTopology();
-    hub.setRate(s, r.rate0);
-    if (r.tip0 != 0) {
-        const Eigen::VectorXd q0 = beam.getModel().staticTipLoadShape(r.tip0);
-        SimTK::Vector q(int(q0.size()));
-        for (int i = 0; i < q.size(); ++i) q[i] = q0[i];
-        beam.setQ(s, q);
-    }
-    SimTK::RungeKuttaMersonIntegrator integ(system);
-    integ.setAccuracy(r.accuracy);
-    integ.setAllowInterpolation(false); // steps end on output times and torque breaks
-    integ.setFinalTime(r.duration);
-    SimTK::TimeStepper ts(system, integ);
-    ts.initialize(s);
-
-    RunResult out;
-    out.key = key;
-    auto record = [&](const SimTK::State& st) {
-        out.series.t.push_back(st.getTime());
-        out.series.tip.push_back(beam.getTipDeflection(st));
-        out.series.rate.push_back(hub.getRate(st));
-    };
-    record(ts.getState());
-    std::vector<double> times;
-    const int nOut = int(std::lround(r.duration / r.dtOut));
-    for (int k = 1; k <= nOut; ++k) times.push_back(k * r.dtOut);
-    for (double b : r.breakTimes) times.push_back(b);
-    std::sort(times.begin(), times.end());
-    times.erase(std::unique(times.begin(), times.end(),
-                            [](double a, double b) { return std::abs(a - b) < 1e-12; }),
-                times.end());
-    for (double t : times) {
-        const auto status = ts.stepTo(t);
-        if (status == SimTK::Integrator::EndOfSimulation && ts.getTime() < t - 1e-9) {
-            out.diverged = true;
-            out.message = beams.getDivergenceMessage();
-            record(ts.getState());
-            break;
-        }
-        // Only the regular output times go into the series.
-        if (std::abs(std::remainder(t, r.dtOut)) < 1e-9) record(ts.getState());
-    }
-    out.steps = integ.getNumStepsTaken();
-    out.wallSeconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    return out;
-}
-
-// Example 4.1: L = 0.5 m, rho = 0.0858 kg/m, EI = 5.50 N m^2,
-// J_H = 7.845e-4 kg m^2, r_A = 0.05 m; torque pulse tau_P = 1 N m on
-// [0, 0.05], 0 on (0.05, 0.1), -tau_P on [0.1, 0.15], 0 after (DESIGN.md: the
-// printed eq. 47 is garbled). No damping.
-HubBeamRun example1(double mt, DeformationModel model, int n) {
-    HubBeamRun r;
-    r.hubInertia = 7.845e-4;
-    r.rA = 0.05;
-    r.rate0 = 0;
-    r.tip0 = 0;
-    r.section.massPerLength = 0.0858;
-    r.section.bendingStiffness = 5.50;
-    r.options.length = 0.5;
-    r.options.numElements = n;
-    r.options.model = model;
-    r.options.tipMass = mt;
-    r.torque = [](double t) {
-        if (t <= 0.05) return 1.0;
-        if (t < 0.1) return 0.0;
-        if (t <= 0.15) return -1.0;
-        return 0.0;
-    };
-    r.breakTimes = {0.05, 0.1, 0.15};
-    r.duration = 1.0;
-    r.dtOut = 1e-3;
-    r.accuracy = 1e-6;
-    return r;
-}
-
-// Example 4.2 (Table 1): L = 1.8 m, rho = 0.69167 kg/m, E = 6.8952e10 Pa,
-// A_r = 2.5e-4 m^2, I = 1.3021e-10 m^4, J_H = 1.16 kg m^2, m_t = 0.09 kg,
-// r_A = 0.121 m, b1 = 0.056, b2 = 0, beta1 = 0.3, beta2 = 0, C_H = 0.
-// Initial: static tip-load shape with w(L) = -0.229 m (against the spin),
-// zero deformation rate, hub rate 3.473 rad/s (DESIGN.md).
-HubBeamRun example2(bool damped, DeformationModel model, int n, double duration) {
-    HubBeamRun r;
-    r.hubInertia = 1.16;
-    r.rA = 0.121;
-    r.rate0 = 3.473;
-    r.tip0 = -0.229;
-    r.section.massPerLength = 0.69167;
-    r.section.axialStiffness = 6.8952e10 * 0.00025;
-    r.section.bendingStiffness = 6.8952e10 * 1.3021e-10;
-    r.options.length = 1.8;
-    r.options.numElements = n;
-    r.options.model = model;
-    r.options.tipMass = 0.09;
-    if (damped) {
-        r.options.rayleighMass = 0.056;
-        r.options.linearDrag = 0.3;
-    }
-    r.duration = duration;
-    r.dtOut = 0.01;
-    r.accuracy = 1e-5;
-    return r;
-}
 
 //------------------------------------------------------------------------------
 // Output helpers
@@ -356,6 +117,25 @@ int main(int argc, char** argv) {
                     jobs.push_back({k.str(), example2(damped, m, n, duration2)});
                 }
         }
+        // Modal reduction (issue 4): Example 4.1 with the tip mass as the
+        // paper's Fig. 5 (non-rotating clamped-mass modes), and Example 4.2
+        // (CCM, damped) with non-rotating and spinning (3.473 rad/s) bases,
+        // all from the n = 16 FE beam.
+        for (int k : {1, 2, 3, 5}) {
+            HubBeamRun r = example1(0.015, DeformationModel::CCM, headline);
+            r.options.modal.enabled = true;
+            r.options.modal.numModes = k;
+            jobs.push_back({"ex1_modal_k" + std::to_string(k), r});
+        }
+        for (int k : {1, 2, 3, 5, 8}) {
+            HubBeamRun r = example2(true, DeformationModel::CCM, headline, duration2);
+            r.options.modal.enabled = true;
+            r.options.modal.numModes = k;
+            jobs.push_back({"ex2_modal_k" + std::to_string(k), r});
+            r.options.modal.spinRate = 3.473;
+            r.options.modal.spinRadius = 0.121;
+            jobs.push_back({"ex2_modalspin_k" + std::to_string(k), r});
+        }
         // Diagnostic: does modelling the axial DOFs (EA of Table 1) change the
         // damped TLM? (n = 4: the axial modes make this run expensive.)
         {
@@ -366,7 +146,7 @@ int main(int argc, char** argv) {
         // Longest first, so that the two workers finish together.
         std::stable_sort(jobs.begin(), jobs.end(), [](const Job& a, const Job& b) {
             auto cost = [](const Job& j) {
-                const double n = j.run.options.numElements;
+                const double n = j.run.options.modal.enabled ? 1 : j.run.options.numElements;
                 const double axial = j.run.options.axialDofs ? 16 : 1; // measured, roughly
                 return axial * n * n * j.run.duration /
                        (j.run.options.length * j.run.options.length);
@@ -482,6 +262,53 @@ int main(int argc, char** argv) {
             ex1Diff[mt] = d / maxAbs(a.series.tip);
         }
 
+        // Modal reduction metrics against the FE beam (n = headline).
+        auto rmsError = [](const Series& a, const Series& b) {
+            double s2 = 0;
+            std::size_t n = std::min(a.tip.size(), b.tip.size());
+            for (std::size_t k = 0; k < n; ++k) s2 += std::pow(a.tip[k] - b.tip[k], 2);
+            return std::sqrt(s2 / double(n));
+        };
+        const std::string feKey1 = "ex1_mt0.015_ccm_n" + std::to_string(headline);
+        const std::string feKey2 = "ex2_ccm_damped_n" + std::to_string(headline);
+        auto residualFrequency = [&](const Series& s) {
+            return spectralPeak(amplitudeSpectrum(s.t, s.tip, 0.15, 100, 0.05), 2, 100).first;
+        };
+        std::ostringstream modalJson;
+        modalJson.precision(6);
+        modalJson << "  \"modal\": {";
+        for (int k : {1, 2, 3, 5}) {
+            const RunResult& r = results.at("ex1_modal_k" + std::to_string(k));
+            modalJson << "\"k" << k << "\": {\"f_hz\": " << num(residualFrequency(r.series))
+                      << ", \"tip_rms_error_m\": "
+                      << num(rmsError(r.series, results.at(feKey1).series))
+                      << ", \"wall_s\": " << num(r.wallSeconds) << ", \"steps\": " << r.steps
+                      << "}, ";
+        }
+        const HubBeamRun ex1Beam = example1(0.015, DeformationModel::CCM, headline);
+        const double clamped1 =
+            flexbeam::BeamModel(ex1Beam.section, ex1Beam.options).naturalFrequencies()[0] /
+            (2 * M_PI);
+        modalJson << "\"fem\": {\"f_hz\": " << num(residualFrequency(results.at(feKey1).series))
+                  << ", \"clamped_f1_hz\": " << num(clamped1) << ", \"n\": " << headline << ", \"wall_s\": "
+                  << num(results.at(feKey1).wallSeconds) << ", \"steps\": "
+                  << results.at(feKey1).steps << "}},\n  \"modal_example2\": {";
+        for (const char* basis : {"modal", "modalspin"}) {
+            modalJson << "\"" << (std::string(basis) == "modal" ? "nonrotating" : "spinning")
+                      << "\": {";
+            for (int k : {1, 2, 3, 5, 8}) {
+                const RunResult& r = results.at(std::string("ex2_") + basis + "_k" + std::to_string(k));
+                modalJson << "\"k" << k << "\": {\"tip_rms_error_m\": "
+                          << num(rmsError(r.series, results.at(feKey2).series))
+                          << ", \"wall_s\": " << num(r.wallSeconds) << ", \"steps\": " << r.steps
+                          << "}" << (k == 8 ? "" : ", ");
+            }
+            modalJson << "}, ";
+        }
+        modalJson << "\"fem\": {\"n\": " << headline << ", \"wall_s\": "
+                  << num(results.at(feKey2).wallSeconds) << ", \"steps\": "
+                  << results.at(feKey2).steps << "}}";
+
         // summary.json
         {
             std::ofstream j(out / "summary.json");
@@ -550,7 +377,7 @@ int main(int argc, char** argv) {
                 }
                 j << ", \"ccm_tlm_max_tip_difference_relative\": " << num(ex1Diff[mt]) << "}";
             }
-            j << "\n  }\n}\n";
+            j << "\n  },\n" << modalJson.str() << "\n}\n";
         }
         // runinfo.json: how the numbers were obtained.
         {
@@ -618,7 +445,20 @@ int main(int argc, char** argv) {
         std::printf("  max |tip| in 0-0.5 s: %.4f m (m_t = 0), %.4f m (m_t = 0.015 kg)\n",
                     ex1["mt0/ccm"][headline].tipMaxFirstPulse,
                     ex1["mt0.015/ccm"][headline].tipMaxFirstPulse);
-        std::printf("\n%zu simulations in %.1f s wall. Results in %s\n", jobs.size(), wallTotal,
+        std::printf("\nModal reduction, Example 4.1 (m_t = 0.015 kg), residual frequency: FE n = %d "
+                    "%.2f Hz;",
+                    headline, residualFrequency(results.at(feKey1).series));
+        for (int k : {1, 2, 3, 5})
+            std::printf(" k=%d %.2f Hz", k,
+                        residualFrequency(results.at("ex1_modal_k" + std::to_string(k)).series));
+        std::printf("\nModal reduction, Example 4.2 (CCM damped), tip RMS error / wall: FE %.1f s;",
+                    results.at(feKey2).wallSeconds);
+        for (int k : {1, 2, 3, 5, 8}) {
+            const RunResult& r = results.at("ex2_modal_k" + std::to_string(k));
+            std::printf(" k=%d %.1e m / %.2f s", k, rmsError(r.series, results.at(feKey2).series),
+                        r.wallSeconds);
+        }
+        std::printf("\n\n%zu simulations in %.1f s wall. Results in %s\n", jobs.size(), wallTotal,
                     out.string().c_str());
         return ok ? 0 : 1;
     } catch (const std::exception& e) {

@@ -1,25 +1,51 @@
 #!/usr/bin/env bash
-# The paper validation: installs missing Debian packages, builds flexbeam
-# (Release), reproduces section 4 of Yang, Hong & Yu (2003), writes
-# build/validation/{report.md,summary.json,runinfo.json,figures/,data/} and
-# prints a summary. Usage: ./validation/run.sh [--full]
-#   --full   adds the n = 32 mesh to the convergence study (slower).
-# Exit status: non-zero if a CCM number is outside its stated tolerance.
+# The paper validation and the performance study: installs missing Debian
+# packages, builds flexbeam (Release), then
+#   1. reproduces section 4 of Yang, Hong & Yu (2003)      -> report.md, summary.json
+#   2. measures the cost per right-hand side (Google Benchmark) and the
+#      speed-accuracy / stability study                    -> performance.md, performance.json
+# all in build/validation/ (figures/, data/ beside), and prints summaries.
+# Usage: ./validation/run.sh [--full] [--paper-only]
+#   --full        adds the n = 32 mesh, the n = 64 reference and 1000-period runs (slow)
+#   --paper-only  skips the performance study
+# Exit status: non-zero if a CCM number is outside its stated tolerance or a
+# program fails.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+full=()
+paper_only=0
+for arg in "$@"; do
+    case "$arg" in
+        --full) full=(--full) ;;
+        --paper-only) paper_only=1 ;;
+        *) echo "usage: $0 [--full] [--paper-only]" >&2; exit 2 ;;
+    esac
+done
 bash "$root/.ci/install-deps.sh"
 jobs="$(nproc 2>/dev/null || echo 2)"
 cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release
-cmake --build "$root/build" -j "$jobs" --target paper_validation
+cmake --build "$root/build" -j "$jobs" --target paper_validation bench_rhs performance
 out="$root/build/validation"
+mkdir -p "$out"
+# Debian's interpreter: python3-matplotlib installs for /usr/bin/python3, which may
+# not be the first python3 on PATH.
+py=/usr/bin/python3
+
+echo "== 1/2 paper validation"
 status=0
-"$root/build/validation/paper_validation" --out "$out" "$@" || status=$?
+"$root/build/validation/paper_validation" --out "$out" "${full[@]}" || status=$?
 if [ "$status" -ge 2 ]; then
     echo "validation: paper_validation failed (exit $status)" >&2
     exit "$status"
 fi
-# Debian's interpreter: python3-matplotlib installs for /usr/bin/python3, which may
-# not be the first python3 on PATH.
-/usr/bin/python3 "$root/validation/make_figures.py" "$out"
-echo "validation: report at $out/report.md"
+"$py" "$root/validation/make_figures.py" "$out"
+
+if [ "$paper_only" -eq 0 ]; then
+    echo "== 2/2 performance study"
+    "$root/build/validation/bench_rhs" --benchmark_min_time=0.1 \
+        --benchmark_out="$out/bench_rhs.json" --benchmark_out_format=json
+    "$root/build/validation/performance" --out "$out" "${full[@]}"
+    "$py" "$root/validation/make_performance.py" "$out"
+fi
+echo "validation: report at $out/report.md, performance at $out/performance.md"
 exit "$status"

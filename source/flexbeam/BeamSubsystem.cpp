@@ -90,8 +90,8 @@ void BeamSubsystem::setGravity(const Vec3& g) {
 const Vec3& BeamSubsystem::getGravity() const { return getGuts().gravity(); }
 void BeamSubsystem::setShowDeformedShape(bool show) { updGuts().setShowDeformedShape(show); }
 int BeamSubsystem::getNumBeams() const { return getGuts().numBeams(); }
-int BeamSubsystem::getNumAccelerationCallsPerRealization() const {
-    return getGuts().accelerationCalls();
+int BeamSubsystem::getNumForwardDynamicsCalls(const State& state) const {
+    return getGuts().forwardDynamicsCalls(state);
 }
 
 Real BeamSubsystem::calcKineticEnergy(const State& s) const {
@@ -200,6 +200,13 @@ SpatialVec BeamSubsystem::Guts::momentumInGround(const State& s, int b) const {
     const Vec3 L_G = X.R() * Vec3(P[3], P[4], P[5]);
     const Vec3 H_G = X.R() * Vec3(P[0], P[1], P[2]) + X.p() % L_G;
     return {H_G, L_G};
+}
+
+bool BeamSubsystem::Guts::hasEnabledConstraints(const State& s) const {
+    const SimbodyMatterSubsystem& mat = matter();
+    for (SimTK::ConstraintIndex c(0); c < mat.getNumConstraints(); ++c)
+        if (!mat.getConstraint(c).isDisabled(s)) return true;
+    return false;
 }
 
 double BeamSubsystem::Guts::divergenceMargin(const State& s) const {
@@ -335,7 +342,8 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
     }
 
     // 2. The rigid system's affine answer A = A0 + PhiSys F, constraints and
-    //    prescribed motion included.
+    //    prescribed motion included. A0: one forward-dynamics call with all
+    //    the other forces.
     const Vector& mobilityForces = mbs.getMobilityForces(s, Stage::Dynamics);
     const Vector_<SpatialVec>& bodyForces = mbs.getRigidBodyForces(s, Stage::Dynamics);
     Vector udot;
@@ -344,17 +352,51 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
     Eigen::VectorXd A0(6 * H);
     for (int h = 0; h < H; ++h) A0.segment<6>(6 * h) = toEigen(A_GB[hubs_[h]]);
     Eigen::MatrixXd PhiSys(6 * H, 6 * H);
-    Vector_<SpatialVec> probe = bodyForces;
-    for (int h = 0; h < H; ++h) {
-        for (int i = 0; i < 6; ++i) {
-            Real& entry = probe[hubs_[h]][i / 3][i % 3];
-            const Real saved = entry;
-            entry += 1.0;
-            mat.calcAcceleration(s, mobilityForces, probe, udot, A_GB);
-            entry = saved;
-            for (int k = 0; k < H; ++k)
-                PhiSys.block<6, 1>(6 * k, 6 * h + i) =
-                    toEigen(A_GB[hubs_[k]]) - A0.segment<6>(6 * k);
+    if (!hasEnabledConstraints(s)) {
+        // No constraints: the response to hub forces is Phi = J M^-1 J^T with
+        // J the hubs' frame Jacobian; Simbody's M^-1 is restricted to the free
+        // mobilities, so prescribed motion and locks are honoured. Cost:
+        // O(nu^2) with an explicit M^-1 when nu <= 6H, else 6H O(n) products.
+        const SimTK::Array_<MobilizedBodyIndex> bodies(hubs_.begin(), hubs_.end());
+        const SimTK::Array_<Vec3> origins(H, Vec3(0));
+        SimTK::Matrix J;
+        mat.calcFrameJacobian(s, bodies, origins, J); // 6H x nu, rows (angular; linear)
+        const int nu = J.ncol();
+        Eigen::MatrixXd Je(6 * H, nu);
+        for (int i = 0; i < 6 * H; ++i)
+            for (int j = 0; j < nu; ++j) Je(i, j) = J(i, j);
+        Eigen::MatrixXd MinvJt(nu, 6 * H);
+        if (nu <= 6 * H) {
+            SimTK::Matrix Minv;
+            mat.calcMInv(s, Minv);
+            Eigen::MatrixXd Me(nu, nu);
+            for (int i = 0; i < nu; ++i)
+                for (int j = 0; j < nu; ++j) Me(i, j) = Minv(i, j);
+            MinvJt = Me * Je.transpose();
+        } else {
+            Vector f(nu), x;
+            for (int c = 0; c < 6 * H; ++c) {
+                for (int j = 0; j < nu; ++j) f[j] = Je(c, j);
+                mat.multiplyByMInv(s, f, x);
+                for (int j = 0; j < nu; ++j) MinvJt(j, c) = x[j];
+            }
+        }
+        PhiSys = Je * MinvJt;
+    } else {
+        // Constraints: probe the full constrained forward dynamics with unit
+        // spatial forces, 6 per hub body (calcAcceleration is affine in them).
+        Vector_<SpatialVec> probe = bodyForces;
+        for (int h = 0; h < H; ++h) {
+            for (int i = 0; i < 6; ++i) {
+                Real& entry = probe[hubs_[h]][i / 3][i % 3];
+                const Real saved = entry;
+                entry += 1.0;
+                mat.calcAcceleration(s, mobilityForces, probe, udot, A_GB);
+                entry = saved;
+                for (int k = 0; k < H; ++k)
+                    PhiSys.block<6, 1>(6 * k, 6 * h + i) =
+                        toEigen(A_GB[hubs_[k]]) - A0.segment<6>(6 * k);
+            }
         }
     }
 

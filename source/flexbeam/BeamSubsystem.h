@@ -16,9 +16,10 @@ rigid states. At Stage::Dynamics the subsystem solves, for all beams at once,
 the beams' equations together with the rigid system's response to the beams'
 forces on their hub bodies (DESIGN.md section 2): the beams' spatial forces
 are affine in the hub accelerations, F = F0 + Lambda A, and the rigid system
-answers affinely, A = A0 + Phi F, through
-SimbodyMatterSubsystem::calcAcceleration() (constraints and prescribed
-motion included). The solved F is added to the rigid-body forces, so the
+answers affinely, A = A0 + Phi F: A0 from
+SimbodyMatterSubsystem::calcAcceleration() with all other forces, Phi from
+the hubs' frame Jacobian and M^-1 (or, with constraints, from
+calcAcceleration() probes; constraints and prescribed motion are honoured). The solved F is added to the rigid-body forces, so the
 coupling is exact, not staggered.
 
 Rules:
@@ -69,9 +70,13 @@ public:
     deformation makes the integrator fail; the message then says so too. */
     const std::string& getDivergenceMessage() const;
 
-    /** Number of calls to SimbodyMatterSubsystem::calcAcceleration() made by the
-    most recent Dynamics realization (1 + 6 * number of hub bodies). */
-    int getNumAccelerationCallsPerRealization() const;
+    /** Number of SimbodyMatterSubsystem::calcAcceleration() calls one
+    Dynamics realization makes in @p state: 1 (for A0) without enabled
+    constraints, where the hubs' response Phi = J M^-1 J^T comes from the
+    frame Jacobian and M^-1 (restricted to the free mobilities, so Motion and
+    locks are honoured); 1 + 6 per hub body with constraints, whose response is
+    probed with unit forces. */
+    int getNumForwardDynamicsCalls(const SimTK::State& state) const;
 
     class Guts;
     const Guts& getGuts() const;

@@ -41,7 +41,13 @@ public:
     }
     const SimTK::Vec3& gravity() const { return gravity_; }
     void setShowDeformedShape(bool b) { show_ = b; }
-    int accelerationCalls() const { return 1 + 6 * int(hubs_.size()); }
+    /** True if the matter subsystem has an enabled constraint in @p s. */
+    bool hasEnabledConstraints(const SimTK::State& s) const;
+    /** calcAcceleration() calls per Dynamics realization: 1, or 1 + 6 per
+    hub body when constraints are enabled. */
+    int forwardDynamicsCalls(const SimTK::State& s) const {
+        return hasEnabledConstraints(s) ? 1 + 6 * int(hubs_.size()) : 1;
+    }
 
     // Per-beam state views.
     Eigen::VectorXd q(const SimTK::State& s, int b) const;

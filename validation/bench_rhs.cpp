@@ -1,0 +1,190 @@
+// Cost of one right-hand side (issue 5, part 1), with Google Benchmark.
+//
+//   RealizeAcceleration/n   one beam (CCM, Example 4.2 section) on a pinned hub,
+//                           full realize to Stage::Acceleration
+//   BeamEvaluate/n          the physics core alone (BeamModel::evaluate)
+//   CalcAcceleration        one SimbodyMatterSubsystem::calcAcceleration call
+//                           (the coupling makes 1 + 6k of them for k hubs)
+//   RigidOnly               the same hub without beams
+//   Standalone/n            physics core + the hub's own equation, no Simbody
+//   Feature/<name>          n = 16 with one feature changed
+//   Chain/k                 k beams on the k bodies of a pinned chain
+//
+// Run: bench_rhs --benchmark_out=rhs.json --benchmark_out_format=json
+#include "flexbeam/flexbeam.h"
+
+#include <Simbody.h>
+#include <benchmark/benchmark.h>
+#include <memory>
+
+using flexbeam::BeamOptions;
+using flexbeam::BeamSection;
+
+namespace {
+
+BeamSection section() {
+    BeamSection s;
+    s.massPerLength = 0.69167;
+    s.axialStiffness = 6.8952e10 * 0.00025;
+    s.bendingStiffness = 6.8952e10 * 1.3021e-10;
+    return s;
+}
+
+BeamOptions baseOptions(int n) {
+    BeamOptions o;
+    o.length = 1.8;
+    o.numElements = n;
+    return o;
+}
+
+// A chain of k pinned bodies, each carrying one beam (k = 0: no beam).
+struct Model {
+    SimTK::MultibodySystem system;
+    SimTK::SimbodyMatterSubsystem matter{system};
+    SimTK::GeneralForceSubsystem forces{system};
+    flexbeam::BeamSubsystem beams{system};
+    std::vector<SimTK::MobilizedBody::Pin> hubs;
+    std::vector<std::unique_ptr<flexbeam::Beam>> beamList;
+    SimTK::State state;
+
+    Model(int bodies, bool withBeams, const BeamOptions& o) {
+        SimTK::MobilizedBody parent = matter.Ground();
+        for (int i = 0; i < bodies; ++i) {
+            SimTK::MobilizedBody::Pin hub(
+                parent, SimTK::Transform(SimTK::Vec3(i == 0 ? 0 : 0.3, 0, 0)),
+                SimTK::Body::Rigid(SimTK::MassProperties(1, SimTK::Vec3(0),
+                                                         SimTK::Inertia(0.6, 0.6, 1.16))),
+                SimTK::Transform());
+            hubs.push_back(hub);
+            if (withBeams)
+                beamList.push_back(std::make_unique<flexbeam::Beam>(
+                    beams, hub, SimTK::Transform(SimTK::Vec3(0.121, 0, 0)), section(), o));
+            parent = hub;
+        }
+        state = system.realizeTopology();
+        for (auto& h : hubs) h.setRate(state, 3.473);
+        for (auto& b : beamList) {
+            const Eigen::VectorXd x = b->getModel().staticTipLoadShape(-0.229);
+            SimTK::Vector v(int(x.size()));
+            for (int i = 0; i < v.size(); ++i) v[i] = x[i];
+            b->setQ(state, v);
+        }
+        system.realize(state, SimTK::Stage::Acceleration);
+    }
+    // Invalidate positions (as a new integrator stage would) and realize.
+    void realize() {
+        state.updQ()[0] += 1e-15;
+        system.realize(state, SimTK::Stage::Acceleration);
+    }
+};
+
+void RealizeAcceleration(benchmark::State& st) {
+    Model m(1, true, baseOptions(int(st.range(0))));
+    for (auto _ : st) {
+        m.realize();
+        benchmark::DoNotOptimize(m.state.getZDot());
+    }
+    st.counters["n"] = double(st.range(0));
+}
+BENCHMARK(RealizeAcceleration)->RangeMultiplier(2)->Range(4, 512);
+
+void BeamEvaluate(benchmark::State& st) {
+    const flexbeam::BeamModel model(section(), baseOptions(int(st.range(0))));
+    const Eigen::VectorXd q = model.staticTipLoadShape(-0.229);
+    const Eigen::VectorXd qd = 0.1 * q;
+    flexbeam::FrameMotion V;
+    V.omega = Eigen::Vector3d(0, 0, 3.473);
+    V.velocity = Eigen::Vector3d(0, 3.473 * 0.121, 0);
+    for (auto _ : st) benchmark::DoNotOptimize(model.evaluate(q, qd, V));
+    st.counters["n"] = double(st.range(0));
+}
+BENCHMARK(BeamEvaluate)->RangeMultiplier(2)->Range(4, 512);
+
+void Standalone(benchmark::State& st) {
+    // The beam equations with the pinned hub's own equation, solved without
+    // Simbody: J_H thdd = moment of the beam force about the axis, with the
+    // frame acceleration A = (0, 0, thdd, -thd^2 rA, thdd rA, 0) affine in thdd.
+    const flexbeam::BeamModel model(section(), baseOptions(int(st.range(0))));
+    const Eigen::VectorXd q = model.staticTipLoadShape(-0.229);
+    const Eigen::VectorXd qd = 0.1 * q;
+    const double JH = 1.16, rA = 0.121, thd = 3.473;
+    flexbeam::FrameMotion V;
+    V.omega = Eigen::Vector3d(0, 0, thd);
+    V.velocity = Eigen::Vector3d(0, thd * rA, 0);
+    for (auto _ : st) {
+        const flexbeam::BeamDynamics d = model.evaluate(q, qd, V);
+        flexbeam::Vector6d a0 = flexbeam::Vector6d::Zero(), a1 = flexbeam::Vector6d::Zero();
+        a0[3] = -thd * thd * rA;
+        a1[2] = 1;
+        a1[4] = rA;
+        const flexbeam::Vector6d w0 = d.W0 + d.Lambda * a0, w1 = d.Lambda * a1;
+        const double thdd = (w0[2] + rA * w0[4]) / (JH - (w1[2] + rA * w1[4]));
+        benchmark::DoNotOptimize(d.accelerations(a0 + thdd * a1));
+    }
+    st.counters["n"] = double(st.range(0));
+}
+BENCHMARK(Standalone)->Arg(16)->Arg(64)->Arg(256);
+
+void CalcAcceleration(benchmark::State& st) {
+    Model m(1, true, baseOptions(16));
+    SimTK::Vector udot;
+    SimTK::Vector_<SimTK::SpatialVec> A;
+    const SimTK::Vector mob(m.state.getNU(), 0.0);
+    const SimTK::Vector_<SimTK::SpatialVec> forces(m.matter.getNumBodies(),
+                                                   SimTK::SpatialVec(SimTK::Vec3(0), SimTK::Vec3(0)));
+    for (auto _ : st) {
+        m.matter.calcAcceleration(m.state, mob, forces, udot, A);
+        benchmark::DoNotOptimize(A);
+    }
+}
+BENCHMARK(CalcAcceleration);
+
+void RigidOnly(benchmark::State& st) {
+    Model m(1, false, baseOptions(16));
+    for (auto _ : st) {
+        m.realize();
+        benchmark::DoNotOptimize(m.state.getUDot());
+    }
+}
+BENCHMARK(RigidOnly);
+
+void Feature(benchmark::State& st, BeamOptions o) {
+    Model m(1, true, o);
+    for (auto _ : st) {
+        m.realize();
+        benchmark::DoNotOptimize(m.state.getZDot());
+    }
+}
+BeamOptions with(std::function<void(BeamOptions&)> f) {
+    BeamOptions o = baseOptions(16);
+    f(o);
+    return o;
+}
+BENCHMARK_CAPTURE(Feature, ccm_base, baseOptions(16));
+BENCHMARK_CAPTURE(Feature, tlm, with([](BeamOptions& o) { o.model = flexbeam::DeformationModel::TLM; }));
+BENCHMARK_CAPTURE(Feature, axial_dofs, with([](BeamOptions& o) { o.axialDofs = true; }));
+BENCHMARK_CAPTURE(Feature, tip_mass, with([](BeamOptions& o) { o.tipMass = 0.09; }));
+BENCHMARK_CAPTURE(Feature, rayleigh, with([](BeamOptions& o) {
+                      o.rayleighMass = 0.056;
+                      o.rayleighStiffness = 1e-3;
+                  }));
+BENCHMARK_CAPTURE(Feature, linear_drag, with([](BeamOptions& o) { o.linearDrag = 0.3; }));
+BENCHMARK_CAPTURE(Feature, quadratic_drag, with([](BeamOptions& o) { o.quadraticDrag = 0.3; }));
+BENCHMARK_CAPTURE(Feature, modal_k3, with([](BeamOptions& o) {
+                      o.modal.enabled = true;
+                      o.modal.numModes = 3;
+                  }));
+
+void Chain(benchmark::State& st) {
+    Model m(int(st.range(0)), true, baseOptions(16));
+    for (auto _ : st) {
+        m.realize();
+        benchmark::DoNotOptimize(m.state.getZDot());
+    }
+    st.counters["beams"] = double(st.range(0));
+}
+BENCHMARK(Chain)->Arg(1)->Arg(2)->Arg(4)->Arg(8);
+
+} // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,330 @@
+#!/usr/bin/env python3
+"""Merges bench_rhs's Google Benchmark JSON and performance's runs into
+OUT/performance.json, draws OUT/figures/perf_*.png and writes
+OUT/performance.md. Usage: make_performance.py OUT
+"""
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def ns(b):
+    scale = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}[b["time_unit"]]
+    return b["real_time"] * scale
+
+
+def main():
+    out = sys.argv[1] if len(sys.argv) > 1 else "build/validation"
+    figdir = os.path.join(out, "figures")
+    os.makedirs(figdir, exist_ok=True)
+    with open(os.path.join(out, "bench_rhs.json")) as f:
+        bench = json.load(f)
+    with open(os.path.join(out, "performance_runs.json")) as f:
+        runs = json.load(f)
+    B = {b["name"]: b for b in bench["benchmarks"] if b.get("run_type", "iteration") == "iteration"}
+
+    # ---------------------------------------------------------------- 1. RHS
+    n_list = sorted(int(k.split("/")[1]) for k in B if k.startswith("RealizeAcceleration/"))
+    t_rhs = [ns(B[f"RealizeAcceleration/{n}"]) for n in n_list]
+    t_eval = [ns(B[f"BeamEvaluate/{n}"]) for n in n_list]
+    calc = ns(B["CalcAcceleration"])
+    rigid = ns(B["RigidOnly"])
+    big = [(n, t) for n, t in zip(n_list, t_rhs) if n >= 16]
+    exponent = float(np.polyfit(np.log([n for n, _ in big]), np.log([t for _, t in big]), 1)[0])
+    t16 = t_rhs[n_list.index(16)]
+    t512 = t_rhs[n_list.index(512)]
+    standalone16 = ns(B["Standalone/16"])
+    coupling16 = 7 * calc
+    rest16 = t16 - t_eval[n_list.index(16)] - coupling16
+    features = {k.split("/")[1]: ns(v) for k, v in B.items() if k.startswith("Feature/")}
+    chain = {int(k.split("/")[1]): ns(v) for k, v in B.items() if k.startswith("Chain/")}
+
+    # ------------------------------------------------------------ 2. frontier
+    frontier = []
+    for r in runs["runs"]:
+        if not r["group"].startswith("frontier_ex"):
+            continue
+        frontier.append({
+            "case": "example4.1_mt0.015" if r["group"] == "frontier_ex1" else "example4.2_ccm_damped",
+            "model": r.get("model"), "variant": r["key"], "n": int(r["n"]),
+            "k": int(r["k"]) if "k" in r else None, "integrator": r["integrator"],
+            "accuracy": float(r["accuracy"]), "wall_s": r["wall_s"], "steps": r["steps"],
+            "rms_error_m": r.get("rms_error_m"), "failed": r["failed"], "message": r["message"],
+        })
+    ref = {r["group"]: r for r in runs["runs"] if r["group"].startswith("reference_")}
+
+    # ------------------------------------------------------------- 3. spin
+    spin = [r for r in runs["runs"] if r["group"] == "spin"]
+    w1 = runs["omega1_rad_s"]
+    tlm = sorted((float(r["rate_over_omega1"]), r) for r in spin if r["model"] == "TLM")
+    ccm = sorted((float(r["rate_over_omega1"]), r) for r in spin if r["model"] == "CCM")
+    unstable = [x for x, r in tlm if r["diverged"] or r["failed"]]
+    stable = [x for x, r in tlm if not (r["diverged"] or r["failed"])]
+    crit_hi = min(unstable) if unstable else None
+    crit_lo = max([x for x in stable if crit_hi is None or x < crit_hi], default=None)
+    tlm_critical = (0.5 * (crit_lo + crit_hi) * w1) if (crit_lo and crit_hi) else None
+    ccm_bounded = all(not (r["diverged"] or r["failed"]) for _, r in ccm)
+
+    drift = [{"integrator": r["integrator"], "accuracy": float(r["accuracy"]),
+              "rel_drift": r.get("rel_drift"), "max_rel_drift": r.get("max_rel_drift"),
+              "wall_s": r["wall_s"], "steps": r["steps"], "failed": r["failed"],
+              "message": r["message"], "periods": int(r["periods"])}
+             for r in runs["runs"] if r["group"] == "drift"]
+    stiff = [{"EA_over_EI": float(r["EA_over_EI"]), "integrator": r["integrator"],
+              "wall_s": r["wall_s"], "steps": r["steps"], "failed": r["failed"],
+              "message": r["message"], "duration_s": r["duration_s"]}
+             for r in runs["runs"] if r["group"] == "stiff"]
+    slender = [{"variant": r["key"], "wall_s": r["wall_s"], "steps": r["steps"],
+                "duration_s": r["duration_s"], "failed": r["failed"], "message": r["message"],
+                "rel_drift": r.get("rel_drift"), "max_rel_drift": r.get("max_rel_drift")}
+               for r in runs["runs"] if r["group"] == "slender"]
+
+    perf = {
+        "rhs": {"n": n_list, "ns_per_rhs": t_rhs, "beam_eval_ns": t_eval, "exponent": exponent,
+                "t512_over_t16": t512 / t16,
+                "embedded_over_standalone_n16": t16 / standalone16,
+                "split_n16_ns": {"beam_evaluation": t_eval[n_list.index(16)],
+                                 "coupling_7_calcAcceleration": coupling16, "rest": rest16},
+                "calcAcceleration_ns": calc, "rigid_hub_only_ns": rigid,
+                "features_n16_ns": features, "chain_ns": chain},
+        "frontier": frontier,
+        "reference": runs["reference"],
+        "spin_sweep": {"tlm_critical_rad_s": tlm_critical,
+                       "tlm_critical_bracket_rad_s": [crit_lo * w1 if crit_lo else None,
+                                                      crit_hi * w1 if crit_hi else None],
+                       "tlm_critical_theory_rad_s": w1, "ccm_bounded_all": ccm_bounded,
+                       "runs": [{"model": r["model"], "rate_over_omega1": x,
+                                 "max_abs_tip_m": r["max_abs_tip_m"],
+                                 "diverged": r["diverged"] or r["failed"],
+                                 "message": r["message"]} for x, r in tlm + ccm]},
+        "energy_drift": drift, "stiff": stiff, "slender": slender,
+    }
+    with open(os.path.join(out, "performance.json"), "w") as f:
+        json.dump(perf, f, indent=1)
+
+    # ---------------------------------------------------------------- figures
+    plt.figure(figsize=(6.5, 4.2))
+    plt.loglog(n_list, [t / 1e3 for t in t_rhs], "o-", label="realize to Acceleration (Simbody, 1 beam)")
+    plt.loglog(n_list, [t / 1e3 for t in t_eval], "s--", label="beam evaluation alone")
+    plt.loglog(n_list, [t_rhs[0] / 1e3 * n / n_list[0] for n in n_list], "k:", lw=0.8, label="linear")
+    plt.xlabel("elements n")
+    plt.ylabel("time per right-hand side [us]")
+    plt.title(f"Cost per right-hand side (exponent {exponent:.2f} for n >= 16)")
+    plt.legend(fontsize=8)
+    plt.grid(alpha=0.3, which="both")
+    plt.tight_layout()
+    plt.savefig(os.path.join(figdir, "perf_rhs_scaling.png"), dpi=120)
+    plt.close()
+
+    colors = {"mesh": "C0", "accuracy": "C1", "integrator": "C2", "axial": "C3",
+              "modal": "C4", "chain": "C5"}
+
+    def family(v):
+        if v.startswith("chain"):
+            return "chain"
+        if v.startswith("modal"):
+            return "modal"
+        if "axial" in v:
+            return "axial"
+        if "_acc" in v:
+            return "accuracy"
+        if v.startswith("n4_"):
+            return "integrator"
+        return "mesh"
+
+    for case, title in (("example4.2_ccm_damped", "Example 4.2 (CCM, damped, 20 s)"),
+                        ("example4.1_mt0.015", "Example 4.1 (m_t = 0.015 kg, 1 s)")):
+        plt.figure(figsize=(7.5, 5))
+        pts = [r for r in frontier if r["case"] == case and r["rms_error_m"] is not None]
+        for fam in colors:
+            sel = [r for r in pts if family(r["variant"]) == fam]
+            if sel:
+                plt.loglog([r["wall_s"] for r in sel], [r["rms_error_m"] for r in sel], "o",
+                           color=colors[fam], label=fam if fam != "chain" else "rigid-segment chain (no flexbeam)")
+                for r in sel:
+                    plt.annotate(r["variant"], (r["wall_s"], r["rms_error_m"]), fontsize=6,
+                                 textcoords="offset points", xytext=(3, 3))
+        plt.xlabel("wall time [s]")
+        plt.ylabel("RMS tip-deflection error vs reference [m]")
+        plt.title(f"Speed-accuracy frontier: {title}")
+        plt.legend(fontsize=7)
+        plt.grid(alpha=0.3, which="both")
+        plt.tight_layout()
+        plt.savefig(os.path.join(figdir, f"perf_frontier_{case.split('_')[0].replace('.', '')}.png"), dpi=120)
+        plt.close()
+
+    plt.figure(figsize=(6.5, 4.2))
+    for integ in sorted({d["integrator"] for d in drift}):
+        sel = sorted((d for d in drift if d["integrator"] == integ and d["max_rel_drift"] is not None),
+                     key=lambda d: d["accuracy"])
+        if sel:
+            plt.loglog([d["accuracy"] for d in sel], [max(d["max_rel_drift"], 1e-17) for d in sel],
+                       "o-", label=integ)
+    plt.xlabel("integrator accuracy setting")
+    plt.ylabel("max relative energy drift")
+    plt.title(f"Undamped free hub, {drift[0]['periods'] if drift else 0} periods")
+    plt.legend(fontsize=7)
+    plt.grid(alpha=0.3, which="both")
+    plt.tight_layout()
+    plt.savefig(os.path.join(figdir, "perf_energy_drift.png"), dpi=120)
+    plt.close()
+
+    plt.figure(figsize=(6.5, 4.2))
+    for label, data, style in (("CCM", ccm, "o-"), ("TLM", tlm, "s--")):
+        plt.semilogy([x for x, _ in data], [max(r["max_abs_tip_m"], 1e-6) for _, r in data], style,
+                     label=label)
+    plt.axvline(1.0, color="k", lw=0.8)
+    plt.xlabel("prescribed spin rate / first clamped frequency")
+    plt.ylabel("max |tip deflection| over 10 periods [m]")
+    plt.title("Spin sweep (Example 4.2 beam, n = 4)")
+    plt.legend()
+    plt.grid(alpha=0.3, which="both")
+    plt.tight_layout()
+    plt.savefig(os.path.join(figdir, "perf_spin_sweep.png"), dpi=120)
+    plt.close()
+
+    # ----------------------------------------------------------------- report
+    L = ["# flexbeam performance: cost, speed-accuracy trade-off, stability\n",
+         "Produced by `./validation/run.sh` (`validation/bench_rhs.cpp` with Google Benchmark, "
+         "`validation/performance.cpp`, this script). All times were measured side by side in one "
+         "run on a shared 2-core machine: compare ratios, not absolute values.\n",
+         "## 1. Cost per right-hand side\n",
+         "| n | realize to Acceleration [us] | beam evaluation [us] |", "|---|---|---|"]
+    for n, a, b in zip(n_list, t_rhs, t_eval):
+        L.append(f"| {n} | {a / 1e3:.1f} | {b / 1e3:.1f} |")
+    L.append("")
+    L.append(f"- Scaling exponent (n >= 16): **{exponent:.2f}** (target: linear); "
+             f"t(512)/t(16) = **{t512 / t16:.1f}** (target <= 40).")
+    L.append(f"- Embedded in Simbody / standalone physics core with the hub equation at n = 16: "
+             f"**{t16 / standalone16:.2f}** (target <= 2). Split of the embedded cost at n = 16: beam "
+             f"evaluation {t_eval[n_list.index(16)] / 1e3:.1f} us, coupling (7 calcAcceleration calls "
+             f"of {calc / 1e3:.2f} us) {coupling16 / 1e3:.1f} us, rest of Simbody "
+             f"{rest16 / 1e3:.1f} us (the hub alone, without beam: {rigid / 1e3:.1f} us).")
+    if t16 / standalone16 > 2:
+        L.append(f"  The ratio misses the target: at n = 16 the beam itself costs only "
+                 f"{t_eval[n_list.index(16)] / 1e3:.1f} us and the exact coupling's 1 + 6k "
+                 f"calcAcceleration calls dominate. The ratio falls as n grows (the coupling cost "
+                 f"does not depend on n).")
+    L.append("\n![rhs scaling](figures/perf_rhs_scaling.png)\n")
+    L.append("Per-feature cost at n = 16 (realize to Acceleration):\n")
+    L.append("| feature | us | vs CCM base |")
+    L.append("|---|---|---|")
+    base = features.get("ccm_base", float("nan"))
+    for k, v in sorted(features.items(), key=lambda kv: kv[1]):
+        L.append(f"| {k} | {v / 1e3:.1f} | {v / base:.2f} |")
+    L.append("\nk beams on the k bodies of a pinned chain (one coupled solve of 6k unknowns):\n")
+    L.append("| k | us | per beam |")
+    L.append("|---|---|---|")
+    for k in sorted(chain):
+        L.append(f"| {k} | {chain[k] / 1e3:.1f} | {chain[k] / 1e3 / k:.1f} |")
+    L.append("")
+
+    L.append("## 2. Speed-accuracy frontier\n")
+    rr = runs["reference"]
+    L.append(f"Error = RMS over time of the tip deflection against a reference run (flexbeam FE, "
+             f"n = {rr['n']}, {rr['integrator']}, accuracy {rr['accuracy']:g}). The rigid-segment "
+             f"chain is the model a Simbody user would build without flexbeam: N rigid segments, "
+             f"pins with rotational springs EI/l, lumped masses, drag and mass-proportional "
+             f"damping lumped at the segment centres.\n")
+    for case in ("example4.2_ccm_damped", "example4.1_mt0.015"):
+        refkey = "reference_ex2" if case.startswith("example4.2") else "reference_ex1"
+        amp = ref[refkey]["max_abs_tip_m"]
+        L.append(f"### {case} (reference: max |tip| {amp:.4g} m, {ref[refkey]['wall_s']:.1f} s wall)\n")
+        L.append("| variant | model | n / N | k | integrator | accuracy | wall [s] | steps | RMS error [m] | error / max tip |")
+        L.append("|---|---|---|---|---|---|---|---|---|---|")
+        sel = sorted((r for r in frontier if r["case"] == case), key=lambda r: r["wall_s"])
+        for r in sel:
+            err = r["rms_error_m"]
+            L.append(f"| {r['variant']} | {r['model']} | {r['n']} | {r['k'] or '-'} | {r['integrator']} | "
+                     f"{r['accuracy']:g} | {r['wall_s']:.2f} | {r['steps']} | "
+                     + (f"{err:.2e} | {100 * err / amp:.3g} % |" if err is not None else
+                        f"failed | {r['message'][:80]} |"))
+        L.append("")
+        # Recommendations: cheapest run within 1 % and 0.01 % of the amplitude.
+        for tol in (1e-2, 1e-4):
+            ok = [r for r in sel if r["rms_error_m"] is not None and r["rms_error_m"] <= tol * amp]
+            if ok:
+                best = min(ok, key=lambda r: r["wall_s"])
+                L.append(f"- For {100 * tol:g} %: **{best['variant']}** ({best['model']}, "
+                         f"{best['integrator']}, accuracy {best['accuracy']:g}) in {best['wall_s']:.2f} s.")
+            else:
+                L.append(f"- For {100 * tol:g} %: no run of this sweep reaches it.")
+        fl = [r for r in sel if r["model"] == "flexbeam" and r["rms_error_m"] is not None]
+        ch = [r for r in sel if r["model"] == "rigid_chain" and r["rms_error_m"] is not None]
+        if fl and ch:
+            best_ch = min(ch, key=lambda r: r["rms_error_m"])
+            better = [r for r in fl if r["rms_error_m"] <= best_ch["rms_error_m"]]
+            if better:
+                fastest = min(better, key=lambda r: r["wall_s"])
+                L.append(f"- Rigid chain: its most accurate run ({best_ch['variant']}, "
+                         f"{best_ch['rms_error_m']:.2e} m) took {best_ch['wall_s']:.2f} s; flexbeam "
+                         f"reaches that error with {fastest['variant']} in {fastest['wall_s']:.2f} s "
+                         f"({best_ch['wall_s'] / fastest['wall_s']:.1f}x faster).")
+            else:
+                L.append(f"- Rigid chain: its most accurate run ({best_ch['variant']}, "
+                         f"{best_ch['rms_error_m']:.2e} m) is more accurate than every flexbeam run of "
+                         f"this sweep.")
+        L.append(f"\n![frontier](figures/perf_frontier_{case.split('_')[0].replace('.', '')}.png)\n")
+
+    L.append("## 3. Stability at the extremes\n")
+    L.append(f"### Spin sweep\nHub driven at a constant rate (Motion::Steady) for 10 periods of the "
+             f"first clamped frequency omega_1 = {w1:.4f} rad/s, from a 0.01 m static tip "
+             f"deflection, n = 4.\n")
+    L.append("| rate / omega_1 | CCM max abs tip [m] | TLM max abs tip [m] | TLM |")
+    L.append("|---|---|---|---|")
+    tl = dict(tlm)
+    for x, r in ccm:
+        t_ = tl.get(x)
+        L.append(f"| {x:g} | {r['max_abs_tip_m']:.4g}{' (diverged)' if r['diverged'] or r['failed'] else ''} | "
+                 f"{t_['max_abs_tip_m']:.4g} | {'diverged' if (t_['diverged'] or t_['failed']) else 'bounded'} |")
+    L.append("")
+    L.append(f"- CCM bounded at every rate up to 20 omega_1: **{ccm_bounded}**.")
+    if tlm_critical:
+        L.append(f"- TLM critical rate found between {crit_lo * w1:.4f} and {crit_hi * w1:.4f} rad/s "
+                 f"(midpoint {tlm_critical:.4f}); theory: the TLM stiffness K - Omega^2 M is "
+                 f"singular at Omega = omega_1 = {w1:.4f} rad/s.")
+    L.append("\n![spin sweep](figures/perf_spin_sweep.png)\n")
+    L.append("### Stiff extreme: axial DOFs, EA/EI up to 1e8 m^-2 (0.5 s, n = 4)\n")
+    L.append("| EA/EI [1/m^2] | integrator | steps | wall [s] | outcome |")
+    L.append("|---|---|---|---|---|")
+    for r in sorted(stiff, key=lambda r: (r["EA_over_EI"], r["integrator"])):
+        L.append(f"| {r['EA_over_EI']:g} | {r['integrator']} | {r['steps']} | {r['wall_s']:.2f} | "
+                 f"{'FAILED: ' + r['message'][:90] if r['failed'] else 'ok'} |")
+    L.append("\n### Slender/flexible extreme\n")
+    L.append("| variant | simulated [s] | steps | wall [s] | max rel. energy drift | outcome |")
+    L.append("|---|---|---|---|---|---|")
+    for r in slender:
+        d = r["max_rel_drift"]
+        L.append(f"| {r['variant']} | {r['duration_s']:g} | {r['steps']} | {r['wall_s']:.2f} | "
+                 f"{d:.2e} | {'FAILED: ' + r['message'][:80] if r['failed'] else 'ok'} |"
+                 if d is not None else
+                 f"| {r['variant']} | {r['duration_s']:g} | {r['steps']} | {r['wall_s']:.2f} | - | "
+                 f"{'FAILED: ' + r['message'][:80] if r['failed'] else 'ok'} |")
+    L.append("\nTip-mass ratios m_t/(rho L) = 1e-3, 1, 1e3 (n = 8, 2 s); graded meshes whose "
+             "elements shrink by 1e3 from root to tip (n = 64, 256): the smallest element sets the "
+             "highest frequency and explicit steps shrink with its square; the same meshes reduced "
+             "to 5 modes run at the cost of the modes kept.\n")
+    L.append(f"### Long runs: energy drift ({drift[0]['periods'] if drift else 0} periods, "
+             f"undamped free hub, Example 4.2 beam reduced to 3 modes)\n")
+    L.append("| integrator | accuracy | max rel. drift | final rel. drift | steps | wall [s] | outcome |")
+    L.append("|---|---|---|---|---|---|---|")
+    for d in sorted(drift, key=lambda d: (d["integrator"], -d["accuracy"])):
+        md = "-" if d["max_rel_drift"] is None else f"{d['max_rel_drift']:.2e}"
+        fd = "-" if d["rel_drift"] is None else f"{d['rel_drift']:.2e}"
+        L.append(f"| {d['integrator']} | {d['accuracy']:g} | {md} | {fd} | {d['steps']} | "
+                 f"{d['wall_s']:.2f} | {'FAILED: ' + d['message'][:80] if d['failed'] else 'ok'} |")
+    L.append("\n![energy drift](figures/perf_energy_drift.png)\n")
+    with open(os.path.join(out, "performance.md"), "w") as f:
+        f.write("\n".join(L) + "\n")
+    print(f"performance: {os.path.join(out, 'performance.json')}, {os.path.join(out, 'performance.md')}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,298 @@
+// Speed-accuracy frontier and stability at the extremes (issue 5, parts 2-3).
+//
+// Writes OUT/performance_runs.json (every run: what, how long, how accurate,
+// how it ended) for make_performance.py, which merges it with bench_rhs's
+// Google Benchmark output into OUT/performance.json and performance.md.
+//
+// Usage: performance [--out DIR] [--full] [--threads N]
+//   quick (default): reference FE n = 16 at accuracy 1e-9, 100-period drift;
+//   --full: reference n = 64 at 1e-10, 1000 periods, more variants.
+#include "PaperExamples.h"
+
+#include <atomic>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+using namespace flexbeam::validation;
+using flexbeam::DeformationModel;
+
+namespace {
+
+struct Job {
+    std::string group; // frontier_ex1, frontier_ex2, reference_*, spin, stiff, slender, drift
+    std::string key;
+    HubBeamRun run;
+    std::map<std::string, std::string> tags; // reported with the result
+};
+
+std::string num(double v) {
+    if (!std::isfinite(v)) return "null";
+    std::ostringstream os;
+    os.precision(6);
+    os << v;
+    return os.str();
+}
+
+std::string quoted(const std::string& s) {
+    std::string r = "\"";
+    for (char c : s) r += (c == '"' || c == '\\') ? '\'' : c;
+    return r + "\"";
+}
+
+double rmsError(const Series& a, const Series& ref) {
+    const std::size_t n = std::min(a.tip.size(), ref.tip.size());
+    double s2 = 0;
+    for (std::size_t k = 0; k < n; ++k) s2 += std::pow(a.tip[k] - ref.tip[k], 2);
+    return n ? std::sqrt(s2 / double(n)) : NAN;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    try {
+        std::filesystem::path out = "build/validation";
+        bool full = false;
+        unsigned threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
+        for (int i = 1; i < argc; ++i) {
+            const std::string a = argv[i];
+            if (a == "--out" && i + 1 < argc)
+                out = argv[++i];
+            else if (a == "--full")
+                full = true;
+            else if (a == "--threads" && i + 1 < argc)
+                threads = unsigned(std::max(1, std::atoi(argv[++i])));
+            else {
+                std::cerr << "usage: performance [--out DIR] [--full] [--threads N]\n";
+                return 2;
+            }
+        }
+        std::filesystem::create_directories(out);
+        std::vector<Job> jobs;
+        const int refN = full ? 64 : 16;
+        const double refAccuracy = full ? 1e-10 : 1e-8;
+        const double budget = full ? 600 : 40; // wall seconds per run (not the references)
+
+        // ---- 2. Speed-accuracy frontier -----------------------------------
+        // Example 4.2 (CCM, damped, 20 s) and Example 4.1 (m_t = 0.015 kg, 1 s).
+        for (int ex : {1, 2}) {
+            auto base = [&](int n) {
+                return ex == 1 ? example1(0.015, DeformationModel::CCM, n)
+                               : example2(true, DeformationModel::CCM, n, 20.0);
+            };
+            const std::string g = "frontier_ex" + std::to_string(ex);
+            HubBeamRun ref = base(refN);
+            ref.accuracy = refAccuracy;
+            jobs.push_back({"reference_ex" + std::to_string(ex), "ref", ref,
+                            {{"model", "flexbeam"}, {"n", std::to_string(refN)}}});
+            auto add = [&](const std::string& key, HubBeamRun r,
+                           std::map<std::string, std::string> tags) {
+                r.maxWallSeconds = budget;
+                tags["integrator"] = r.integrator;
+                tags["accuracy"] = num(r.accuracy);
+                jobs.push_back({g, key, r, tags});
+            };
+            for (int n : full ? std::vector<int>{2, 4, 8, 16, 32} : std::vector<int>{2, 4, 8}) {
+                HubBeamRun r = base(n);
+                r.accuracy = 1e-6;
+                add("n" + std::to_string(n), r, {{"model", "flexbeam"}, {"n", std::to_string(n)}});
+            }
+            for (double acc : full ? std::vector<double>{1e-3, 1e-5, 1e-7, 1e-9}
+                                   : std::vector<double>{1e-3, 1e-5, 1e-7}) {
+                HubBeamRun r = base(4);
+                r.accuracy = acc;
+                add("n4_acc" + num(acc), r, {{"model", "flexbeam"}, {"n", "4"}});
+            }
+            for (const char* integ :
+                 {"RungeKutta3", "RungeKuttaFeldberg", "CPodes", "SemiExplicitEuler2", "Verlet"}) {
+                HubBeamRun r = base(4);
+                r.accuracy = 1e-5;
+                r.integrator = integ;
+                add(std::string("n4_") + integ, r, {{"model", "flexbeam"}, {"n", "4"}});
+            }
+            {
+                HubBeamRun r = base(4);
+                r.accuracy = 1e-6;
+                r.options.axialDofs = true;
+                r.section.axialStiffness = ex == 1 ? 1.0e5 : 6.8952e10 * 0.00025;
+                add("n4_axial", r, {{"model", "flexbeam"}, {"n", "4"}, {"axial", "true"}});
+            }
+            for (int k : {1, 2, 3, 5, 8}) {
+                HubBeamRun r = base(16);
+                r.accuracy = 1e-6;
+                r.options.modal.enabled = true;
+                r.options.modal.numModes = k;
+                add("modal_k" + std::to_string(k), r,
+                    {{"model", "flexbeam"}, {"n", "16"}, {"k", std::to_string(k)}});
+            }
+            for (int N : full ? std::vector<int>{2, 4, 8, 16, 32} : std::vector<int>{2, 4, 8, 16}) {
+                HubBeamRun r = base(4);
+                r.accuracy = 1e-6;
+                r.chainSegments = N;
+                add("chain_N" + std::to_string(N), r,
+                    {{"model", "rigid_chain"}, {"n", std::to_string(N)}});
+            }
+        }
+
+        // ---- 3a. Spin sweep: hub driven at Omega = r omega_1 --------------
+        const double w1 = flexbeam::BeamModel(example2(false, DeformationModel::CCM, 4, 1).section,
+                                              example2(false, DeformationModel::CCM, 4, 1).options)
+                              .naturalFrequencies()[0];
+        for (DeformationModel m : {DeformationModel::CCM, DeformationModel::TLM})
+            for (double ratio : {0.5, 0.9, 0.98, 1.02, 1.1, 2.0, 5.0, 10.0, 20.0}) {
+                HubBeamRun r = example2(false, m, 4, 10 * 2 * M_PI / w1);
+                r.prescribedRate = ratio * w1;
+                r.tip0 = 0.01;
+                r.accuracy = 1e-6;
+                jobs.push_back({"spin", std::string(m == DeformationModel::CCM ? "ccm" : "tlm") +
+                                            "_r" + num(ratio),
+                                r,
+                                {{"model", m == DeformationModel::CCM ? "CCM" : "TLM"},
+                                 {"rate_over_omega1", num(ratio)}}});
+            }
+
+        // ---- 3b. Stiff extreme: axial DOFs with EA/EI up to 1e8 m^-2 -----
+        for (double ratio : {1e2, 1e4, 1e6, 1e8})
+            for (const char* integ : {"RungeKuttaMerson", "CPodes"}) {
+                HubBeamRun r = example2(false, DeformationModel::CCM, 4, 0.5);
+                r.options.axialDofs = true;
+                r.section.axialStiffness = ratio * r.section.bendingStiffness;
+                r.integrator = integ;
+                r.accuracy = 1e-6;
+                jobs.push_back({"stiff", num(ratio) + "_" + integ, r,
+                                {{"EA_over_EI", num(ratio)}, {"integrator", integ}}});
+            }
+
+        // ---- 3c. Slender/flexible extreme: tip-mass ratio and fine meshes --
+        for (double mu : {1e-3, 1.0, 1e3}) {
+            HubBeamRun r = example2(false, DeformationModel::CCM, 8, 2.0);
+            r.options.tipMass = mu * r.section.massPerLength * r.options.length;
+            r.recordEnergy = true;
+            r.accuracy = 1e-7;
+            jobs.push_back({"slender", "mu" + num(mu), r,
+                            {{"tip_mass_ratio", num(mu)}, {"n", "8"}}});
+        }
+        for (int n : {64, 256}) {
+            // Graded mesh: elements shrink geometrically by 1e3 towards the tip.
+            HubBeamRun r = example2(false, DeformationModel::CCM, n, n == 64 ? 0.05 : 0.005);
+            std::vector<double> lengths;
+            double sum = 0;
+            for (int e = 0; e < n; ++e) {
+                lengths.push_back(std::pow(1e-3, double(e) / (n - 1)));
+                sum += lengths.back();
+            }
+            for (double& l : lengths) l *= r.options.length / sum;
+            r.options.elementLengths = lengths;
+            r.recordEnergy = true;
+            r.accuracy = 1e-6;
+            r.dtOut = r.duration / 5;
+            jobs.push_back({"slender", "graded_n" + std::to_string(n), r,
+                            {{"n", std::to_string(n)}, {"grading", "1e-3"}}});
+            r.options.modal.enabled = true;
+            r.options.modal.numModes = 5;
+            r.duration = 2.0;
+            r.dtOut = 0.01;
+            jobs.push_back({"slender", "graded_n" + std::to_string(n) + "_modal_k5", r,
+                            {{"n", std::to_string(n)}, {"grading", "1e-3"}, {"k", "5"}}});
+        }
+
+        // ---- 3d. Long runs: energy drift, undamped free hub -----------------
+        const int periods = full ? 1000 : 100;
+        for (const char* integ : {"RungeKuttaMerson", "RungeKutta3", "RungeKuttaFeldberg", "CPodes",
+                                  "SemiExplicitEuler2", "Verlet"})
+            for (double acc : full ? std::vector<double>{1e-3, 1e-5, 1e-7, 1e-9}
+                                   : std::vector<double>{1e-3, 1e-6, 1e-9}) {
+                // CCM undamped Example 4.2 beam, reduced to 3 modes so that
+                // long runs are affordable; ~1 Hz: 1 s per period.
+                HubBeamRun r = example2(false, DeformationModel::CCM, 16, periods * 1.0);
+                r.options.modal.enabled = true;
+                r.options.modal.numModes = 3;
+                r.recordEnergy = true;
+                r.integrator = integ;
+                r.accuracy = acc;
+                r.dtOut = 1.0;
+                jobs.push_back({"drift", std::string(integ) + "_" + num(acc), r,
+                                {{"integrator", integ}, {"accuracy", num(acc)},
+                                 {"periods", std::to_string(periods)}}});
+            }
+
+        for (Job& j : jobs)
+            if (j.group.rfind("reference_", 0) != 0)
+                j.run.maxWallSeconds = std::min(j.run.maxWallSeconds, budget);
+        // Longest first (the references), so that the workers finish together.
+        std::stable_partition(jobs.begin(), jobs.end(), [](const Job& j) {
+            return j.group.rfind("reference_", 0) == 0;
+        });
+
+        // ---- run everything on the worker threads ----------------------------
+        std::printf("flexbeam performance study: %zu simulations on %u threads (%s set)\n",
+                    jobs.size(), threads, full ? "full" : "quick");
+        std::vector<RunResult> results(jobs.size());
+        std::atomic<std::size_t> next{0};
+        std::atomic<int> done{0};
+        std::mutex mutex;
+        auto worker = [&]() {
+            for (std::size_t j; (j = next++) < jobs.size();) {
+                results[j] = simulate(jobs[j].key, jobs[j].run);
+                std::lock_guard<std::mutex> lock(mutex);
+                std::printf("  [%3d/%zu] %-14s %-28s %7.2f s wall %9ld steps%s\n", ++done,
+                            jobs.size(), jobs[j].group.c_str(), jobs[j].key.c_str(),
+                            results[j].wallSeconds, results[j].steps,
+                            results[j].failed     ? "  FAILED"
+                            : results[j].diverged ? "  diverged"
+                                                  : "");
+                std::fflush(stdout);
+            }
+        };
+        std::vector<std::thread> pool;
+        for (unsigned i = 0; i < threads; ++i) pool.emplace_back(worker);
+        for (auto& t : pool) t.join();
+
+        // ---- JSON -------------------------------------------------------------
+        std::map<std::string, const RunResult*> refs;
+        for (std::size_t j = 0; j < jobs.size(); ++j)
+            if (jobs[j].group.rfind("reference_", 0) == 0) refs[jobs[j].group] = &results[j];
+        std::ofstream js(out / "performance_runs.json");
+        js << "{\"reference\": {\"n\": " << refN << ", \"accuracy\": " << num(refAccuracy)
+           << ", \"integrator\": \"RungeKuttaMerson\"}, \"omega1_rad_s\": " << num(w1)
+           << ", \"runs\": [\n";
+        for (std::size_t j = 0; j < jobs.size(); ++j) {
+            const Job& job = jobs[j];
+            const RunResult& r = results[j];
+            js << (j ? ",\n" : "") << "  {\"group\": " << quoted(job.group)
+               << ", \"key\": " << quoted(job.key) << ", \"wall_s\": " << num(r.wallSeconds)
+               << ", \"steps\": " << r.steps << ", \"end_time_s\": "
+               << num(r.series.t.empty() ? NAN : r.series.t.back())
+               << ", \"duration_s\": " << num(job.run.duration)
+               << ", \"failed\": " << (r.failed ? "true" : "false")
+               << ", \"diverged\": " << (r.diverged ? "true" : "false")
+               << ", \"message\": " << quoted(r.message)
+               << ", \"max_abs_tip_m\": " << num(maxAbs(r.series.tip));
+            for (const auto& [k, v] : job.tags) js << ", " << quoted(k) << ": " << quoted(v);
+            if (job.group.rfind("frontier_ex", 0) == 0) {
+                const RunResult* ref = refs.at("reference_ex" + job.group.substr(11));
+                js << ", \"rms_error_m\": "
+                   << num(r.failed || r.diverged ? NAN : rmsError(r.series, ref->series));
+            }
+            if (!r.series.energy.empty()) {
+                const double E0 = r.series.energy.front();
+                double maxDrift = 0;
+                for (double e : r.series.energy) maxDrift = std::max(maxDrift, std::abs(e - E0));
+                js << ", \"rel_drift\": " << num(std::abs(r.series.energy.back() - E0) / E0)
+                   << ", \"max_rel_drift\": " << num(maxDrift / E0);
+            }
+            js << "}";
+        }
+        js << "\n]}\n";
+        std::printf("wrote %s\n", (out / "performance_runs.json").string().c_str());
+        return 0;
+    } catch (const std::exception& e) {
+        std::cerr << "performance: " << e.what() << "\n";
+        return 2;
+    }
+}
