@@ -46,6 +46,27 @@ inline Eigen::VectorXd rk4(const std::function<Eigen::VectorXd(double, const Eig
     return y;
 }
 
+// Linearized stiffness of the (generalized) q equations at a constant spin
+// Omega about z_F, F's origin at distance rA from the axis (along -x_F):
+// K_eff = -M d(qdd)/dq, from evaluate() by exact differencing (it is linear).
+inline Eigen::MatrixXd spinStiffness(const BeamModel& m, double Omega, double rA) {
+    const int n = m.numCoordinates();
+    FrameMotion V;
+    V.omega = Eigen::Vector3d(0, 0, Omega);
+    V.velocity = Eigen::Vector3d(0, Omega * rA, 0);
+    Vector6d A = Vector6d::Zero();
+    A[3] = -Omega * Omega * rA; // centripetal acceleration of F's origin
+    const Eigen::VectorXd z = Eigen::VectorXd::Zero(n);
+    const Eigen::VectorXd a0 = m.evaluate(z, z, V).accelerations(A);
+    Eigen::MatrixXd K(n, n);
+    for (int j = 0; j < n; ++j) {
+        Eigen::VectorXd q = z;
+        q[j] = 1e-3;
+        K.col(j) = -m.multiplyByMass((m.evaluate(q, z, V).accelerations(A) - a0) / 1e-3);
+    }
+    return K;
+}
+
 // Torque tau(t) about the hub's z axis. On a one-mobility hub (Pin) it is a
 // mobility force; otherwise a body torque about Ground's z axis.
 class HubTorque : public SimTK::Force::Custom::Implementation {

@@ -95,26 +95,7 @@ TEST(ModalReduction, ProjectedOperatorsAreGalerkinProjectionsOfTheFullOnes) {
                Eigen::MatrixXd::Identity(4, 4)).norm(), 1e-10);
     // Linearized spin stiffness (geometric stiffness D0, D1 included) of the
     // reduced model = Phi^T K_eff Phi of the full model, from evaluate().
-    auto spinStiffness = [](const BeamModel& m) {
-        const int n = m.numCoordinates();
-        const double Omega = 3.0, rA = 0.121;
-        FrameMotion V;
-        V.omega = Eigen::Vector3d(0, 0, Omega);
-        V.velocity = Eigen::Vector3d(0, Omega * rA, 0);
-        Vector6d A = Vector6d::Zero();
-        A[3] = -Omega * Omega * rA;
-        const Eigen::VectorXd z = Eigen::VectorXd::Zero(n);
-        const Eigen::VectorXd a0 = m.evaluate(z, z, V).accelerations(A);
-        Eigen::MatrixXd J(n, n);
-        for (int j = 0; j < n; ++j) {
-            Eigen::VectorXd q = z;
-            q[j] = 1e-3;
-            J.col(j) = (m.evaluate(q, z, V).accelerations(A) - a0) / 1e-3;
-        }
-        Eigen::MatrixXd K(n, n);
-        for (int j = 0; j < n; ++j) K.col(j) = -m.multiplyByMass(J.col(j));
-        return K;
-    };
+    auto spinStiffness = [](const BeamModel& m) { return test::spinStiffness(m, 3.0, 0.121); };
     const Eigen::MatrixXd Kfull = spinStiffness(full), Kred = spinStiffness(red);
     const Eigen::MatrixXd projected = Phi.transpose() * Kfull * Phi;
     EXPECT_LT((Kred - projected).norm(), 1e-7 * projected.norm());

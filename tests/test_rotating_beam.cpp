@@ -11,26 +11,7 @@ using namespace flexbeam;
 
 namespace {
 
-// Linearized q-equation stiffness at a constant spin Omega about z_F, with F's
-// origin at distance rA from the spin axis (along -x_F): K_eff = -M dqdd/dq,
-// taken from the production evaluate() by exact differencing (it is linear).
-Eigen::MatrixXd spinStiffness(const BeamModel& m, double Omega, double rA) {
-    const int n = m.numDofs();
-    FrameMotion V;
-    V.omega = Eigen::Vector3d(0, 0, Omega);
-    V.velocity = Eigen::Vector3d(0, Omega * rA, 0);
-    Vector6d A = Vector6d::Zero();
-    A[3] = -Omega * Omega * rA; // centripetal acceleration of F's origin
-    const Eigen::VectorXd z = Eigen::VectorXd::Zero(n);
-    const Eigen::VectorXd a0 = m.evaluate(z, z, V).accelerations(A);
-    Eigen::MatrixXd J(n, n);
-    for (int j = 0; j < n; ++j) {
-        Eigen::VectorXd q = z;
-        q[j] = 1e-3;
-        J.col(j) = (m.evaluate(q, z, V).accelerations(A) - a0) / 1e-3;
-    }
-    return -(m.mass().toDense() * J);
-}
+using test::spinStiffness;
 
 double lowestFrequencySquared(const BeamModel& m, const Eigen::MatrixXd& K) {
     const Eigen::MatrixXd Ks = 0.5 * (K + K.transpose());

@@ -13,6 +13,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -104,6 +105,15 @@ inline double zeroCrossingFrequency(const Series& s, double t0) {
     }
     if (crossings.size() < 3) return std::nan("");
     return 0.5 * double(crossings.size() - 1) / (crossings.back() - crossings.front());
+}
+
+// A number for JSON: 6 significant digits, null if not finite.
+inline std::string num(double v) {
+    if (!std::isfinite(v)) return "null";
+    std::ostringstream os;
+    os.precision(6);
+    os << v;
+    return os.str();
 }
 
 inline double maxAbs(const std::vector<double>& v) {

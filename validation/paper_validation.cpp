@@ -60,13 +60,6 @@ void writeSpectrum(const std::filesystem::path& file,
     for (const auto& [fr, a] : spec) f << fr << "," << a << "\n";
 }
 
-std::string num(double v) {
-    if (!std::isfinite(v)) return "null";
-    std::ostringstream os;
-    os.precision(6);
-    os << v;
-    return os.str();
-}
 
 const char* modelName(DeformationModel m) { return m == DeformationModel::CCM ? "ccm" : "tlm"; }
 

@@ -31,13 +31,6 @@ struct Job {
     std::map<std::string, std::string> tags; // reported with the result
 };
 
-std::string num(double v) {
-    if (!std::isfinite(v)) return "null";
-    std::ostringstream os;
-    os.precision(6);
-    os << v;
-    return os.str();
-}
 
 std::string quoted(const std::string& s) {
     std::string r = "\"";

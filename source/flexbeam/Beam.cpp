@@ -5,31 +5,16 @@
 
 #include <stdexcept>
 
-// No 'using namespace SimTK': its catch-all comparison operator templates
-// collide with Eigen's internal enum comparisons.
-using SimTK::Array_;
-using SimTK::DecorativeGeometry;
-using SimTK::DecorativeLine;
-using SimTK::DecorativeSphere;
-using SimTK::ForceSubsystem;
+// No 'using namespace SimTK' (its catch-all operator templates collide with
+// Eigen's internals).
 using SimTK::MobilizedBody;
 using SimTK::MobilizedBodyIndex;
-using SimTK::MultibodySystem;
-using SimTK::Real;
-using SimTK::Rotation;
-using SimTK::SimbodyMatterSubsystem;
 using SimTK::SpatialVec;
-using SimTK::Stage;
 using SimTK::State;
-using SimTK::Subsystem;
-using SimTK::SubsystemIndex;
-using SimTK::System;
 using SimTK::Transform;
-using SimTK::Value;
 using SimTK::Vec2;
 using SimTK::Vec3;
 using SimTK::Vector;
-using SimTK::Vector_;
 
 namespace flexbeam {
 
