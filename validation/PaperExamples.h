@@ -321,8 +321,10 @@ inline RunResult simulate(const std::string& key, const HubBeamRun& r) {
         for (double t : times) {
             const auto status = ts.stepTo(t);
             if (status == SimTK::Integrator::EndOfSimulation && ts.getTime() < t - 1e-9) {
-                out.diverged = true;
+                // Stopped early: by the beams' divergence event, or (CPodes
+                // near the final time) by reaching the final time.
                 out.message = beams.getDivergenceMessage();
+                out.diverged = !out.message.empty();
                 record(ts.getState());
                 break;
             }

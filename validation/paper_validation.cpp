@@ -156,7 +156,14 @@ int main(int argc, char** argv) {
         const auto wall0 = std::chrono::steady_clock::now();
         auto worker = [&]() {
             for (std::size_t j; (j = next++) < jobs.size();) {
-                RunResult r = simulate(jobs[j].key, jobs[j].run);
+                RunResult r;
+                try {
+                    r = simulate(jobs[j].key, jobs[j].run);
+                } catch (const std::exception& e) {
+                    r.key = jobs[j].key;
+                    r.failed = true;
+                    r.message = e.what();
+                }
                 std::lock_guard<std::mutex> lock(mutex);
                 std::printf("  [%2d/%zu] %-26s %7.1f s wall, %8ld steps%s\n", ++done, jobs.size(),
                             r.key.c_str(), r.wallSeconds, r.steps,
@@ -171,6 +178,9 @@ int main(int argc, char** argv) {
         const double wallTotal =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
+        for (const auto& [key, r] : results)
+            if (r.failed)
+                throw std::runtime_error("simulation " + key + " failed: " + r.message);
         for (const auto& [key, r] : results) writeSeries(out / "data" / (key + ".csv"), r.series);
 
         // Clamped-free natural frequencies with the tip mass (Example 4.2's

@@ -96,7 +96,7 @@ int main(int argc, char** argv) {
                 add("n" + std::to_string(n), r, {{"model", "flexbeam"}, {"n", std::to_string(n)}});
             }
             for (double acc : full ? std::vector<double>{1e-3, 1e-5, 1e-7, 1e-9}
-                                   : std::vector<double>{1e-3, 1e-5, 1e-7}) {
+                                   : std::vector<double>{1e-3, 1e-5}) {
                 HubBeamRun r = base(4);
                 r.accuracy = acc;
                 add("n4_acc" + num(acc), r, {{"model", "flexbeam"}, {"n", "4"}});
@@ -137,7 +137,8 @@ int main(int argc, char** argv) {
                                               example2(false, DeformationModel::CCM, 4, 1).options)
                               .naturalFrequencies()[0];
         for (DeformationModel m : {DeformationModel::CCM, DeformationModel::TLM})
-            for (double ratio : {0.5, 0.9, 0.98, 1.02, 1.1, 2.0, 5.0, 10.0, 20.0}) {
+            for (double ratio : full ? std::vector<double>{0.5, 0.9, 0.98, 1.02, 1.1, 2, 5, 10, 20}
+                                     : std::vector<double>{0.5, 0.98, 1.02, 2, 5, 20}) {
                 HubBeamRun r = example2(false, m, 4, 10 * 2 * M_PI / w1);
                 r.prescribedRate = ratio * w1;
                 r.tip0 = 0.01;
@@ -150,7 +151,8 @@ int main(int argc, char** argv) {
             }
 
         // ---- 3b. Stiff extreme: axial DOFs with EA/EI up to 1e8 m^-2 -----
-        for (double ratio : {1e2, 1e4, 1e6, 1e8})
+        for (double ratio : full ? std::vector<double>{1e2, 1e4, 1e6, 1e8}
+                                 : std::vector<double>{1e2, 1e6, 1e8})
             for (const char* integ : {"RungeKuttaMerson", "CPodes"}) {
                 HubBeamRun r = example2(false, DeformationModel::CCM, 4, 0.5);
                 r.options.axialDofs = true;
@@ -199,7 +201,7 @@ int main(int argc, char** argv) {
         for (const char* integ : {"RungeKuttaMerson", "RungeKutta3", "RungeKuttaFeldberg", "CPodes",
                                   "SemiExplicitEuler2", "Verlet"})
             for (double acc : full ? std::vector<double>{1e-3, 1e-5, 1e-7, 1e-9}
-                                   : std::vector<double>{1e-3, 1e-6, 1e-9}) {
+                                   : std::vector<double>{1e-3, 1e-6}) {
                 // CCM undamped Example 4.2 beam, reduced to 3 modes so that
                 // long runs are affordable; ~1 Hz: 1 s per period.
                 HubBeamRun r = example2(false, DeformationModel::CCM, 16, periods * 1.0);
@@ -231,7 +233,13 @@ int main(int argc, char** argv) {
         std::mutex mutex;
         auto worker = [&]() {
             for (std::size_t j; (j = next++) < jobs.size();) {
-                results[j] = simulate(jobs[j].key, jobs[j].run);
+                try {
+                    results[j] = simulate(jobs[j].key, jobs[j].run);
+                } catch (const std::exception& e) { // a model that cannot be built
+                    results[j].key = jobs[j].key;
+                    results[j].failed = true;
+                    results[j].message = std::string("could not build the model: ") + e.what();
+                }
                 std::lock_guard<std::mutex> lock(mutex);
                 std::printf("  [%3d/%zu] %-14s %-28s %7.2f s wall %9ld steps%s\n", ++done,
                             jobs.size(), jobs[j].group.c_str(), jobs[j].key.c_str(),

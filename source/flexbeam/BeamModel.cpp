@@ -418,17 +418,30 @@ void BeamModel::buildModalBasis() {
         if (fe_.inertia.d0.size() > 0)
             K += W2 * (mo.spinRadius * fe_.inertia.d0.toDense() + fe_.inertia.d1.toDense());
     }
-    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(K, mass().toDense());
-    if (es.info() != Eigen::Success || !(es.eigenvalues()[0] > 0)) {
+    // Solve M phi = mu K phi (mu = 1/omega^2): with K positive definite this is
+    // well conditioned for the low modes even on strongly graded meshes, where
+    // K phi = omega^2 M phi loses them to round-off.
+    if (Eigen::LLT<Eigen::MatrixXd>(K).info() != Eigen::Success) {
         std::ostringstream os;
         os << "flexbeam: BeamOptions.modal.spinRate = " << mo.spinRate
-           << " rad/s gives a reference stiffness that is not positive definite (lowest "
-              "eigenvalue "
-           << es.eigenvalues()[0]
-           << "); the TLM softens above its critical rate: choose a lower rate or the CCM";
+           << " rad/s gives a reference stiffness that is not positive definite; the TLM "
+              "softens above its critical rate: choose a lower rate or the CCM";
         throw std::invalid_argument(os.str());
     }
-    const Eigen::VectorXd w = es.eigenvalues().cwiseSqrt();
+    const Eigen::MatrixXd M = mass().toDense();
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(M, K);
+    if (es.info() != Eigen::Success)
+        throw std::runtime_error("flexbeam: the modal eigen-solve failed");
+    // Ascending frequencies = descending mu; mass-normalize the vectors.
+    const int nd = int(M.rows());
+    Eigen::VectorXd w(nd);
+    Eigen::MatrixXd vectors(nd, nd);
+    for (int i = 0; i < nd; ++i) {
+        const int src = nd - 1 - i;
+        w[i] = 1.0 / std::sqrt(es.eigenvalues()[src]);
+        const Eigen::VectorXd v = es.eigenvectors().col(src);
+        vectors.col(i) = v / std::sqrt(v.dot(M * v));
+    }
     int k = mo.numModes;
     if (!std::isnan(mo.cutoffFrequency)) {
         k = 0;
@@ -441,7 +454,7 @@ void BeamModel::buildModalBasis() {
             throw std::invalid_argument(os.str());
         }
     }
-    basis_ = es.eigenvectors().leftCols(k); // M-orthonormal
+    basis_ = vectors.leftCols(k); // M-orthonormal
     modalFrequencies_ = w.head(k);
     modal_.inertia = project(fe_.inertia, basis_);
     if (options_.linearDrag > 0) modal_.unitLine = project(fe_.unitLine, basis_);
