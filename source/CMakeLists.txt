@@ -18,6 +18,11 @@ target_compile_options(flexbeam PRIVATE -Wall -Wextra)
 # (including a user's Release build via find_package(flexbeam)) gets the fix;
 # it comes after CMAKE_CXX_FLAGS_RELEASE on the compile line and so wins.
 target_compile_options(flexbeam PUBLIC -UNDEBUG)
+# Without NDEBUG, Eigen would keep its run-time assertions (bounds checks) in
+# every product; switch them off in optimized builds, consistently for every
+# consumer of the target.
+target_compile_definitions(flexbeam PUBLIC
+    $<$<OR:$<CONFIG:Release>,$<CONFIG:RelWithDebInfo>,$<CONFIG:MinSizeRel>>:EIGEN_NO_DEBUG>)
 set_target_properties(flexbeam PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 include(GNUInstallDirs)

@@ -318,8 +318,21 @@ inline RunResult simulate(const std::string& key, const HubBeamRun& r) {
         times.erase(std::unique(times.begin(), times.end(),
                                 [](double a, double b) { return std::abs(a - b) < 1e-12; }),
                     times.end());
+        // Return to us every 2000 internal steps, so that the wall budget is
+        // checked even when one output interval takes millions of steps.
+        integ->setInternalStepLimit(2000);
         for (double t : times) {
-            const auto status = ts.stepTo(t);
+            SimTK::Integrator::SuccessfulStepStatus status;
+            bool overBudget = false;
+            while ((status = ts.stepTo(t)) == SimTK::Integrator::ReachedStepLimit) {
+                const double wall =
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0)
+                        .count();
+                if (wall > r.maxWallSeconds) {
+                    overBudget = true;
+                    break;
+                }
+            }
             if (status == SimTK::Integrator::EndOfSimulation && ts.getTime() < t - 1e-9) {
                 // Stopped early: by the beams' divergence event, or (CPodes
                 // near the final time) by reaching the final time.
@@ -329,10 +342,10 @@ inline RunResult simulate(const std::string& key, const HubBeamRun& r) {
                 break;
             }
             // Only the regular output times go into the series.
-            if (std::abs(std::remainder(t, r.dtOut)) < 1e-9) record(ts.getState());
+            if (!overBudget && std::abs(std::remainder(t, r.dtOut)) < 1e-9) record(ts.getState());
             const double wall =
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-            if (wall > r.maxWallSeconds) {
+            if (overBudget || wall > r.maxWallSeconds) {
                 out.failed = true;
                 out.message = "gave up after " + std::to_string(int(wall)) +
                               " s wall at t = " + std::to_string(ts.getTime()) + " s of " +

@@ -407,6 +407,15 @@ def main():
         L.append(f"| FE, n = {n} (reference) | - | {modal2['fem']['wall_s']:.2f} | - | - |")
         L.append("")
         L.append("![modal trade-off](figures/fig_ex2_modal_tradeoff.png)\n")
+        e_non, e_spin = modal2["nonrotating"]["k3"]["tip_rms_error_m"], modal2["spinning"]["k3"]["tip_rms_error_m"]
+        better = "non-rotating" if e_non < e_spin else "spinning"
+        L.append(
+            f"With k = 3 the {better} basis is the more accurate here ({e_non:.2e} m non-rotating "
+            f"vs {e_spin:.2e} m spinning). The air drag brakes this hub from 3.473 rad/s to "
+            f"{conv['ccm_damped'][f'n{n}']['min_hub_rate_rad_s']:.3g} rad/s within the 20 s, so "
+            f"the spin is far from steady and modes of the beam spinning at the initial rate are "
+            f"not the better choice; they pay off for a beam that keeps spinning near its "
+            f"reference rate.\n")
         L.append(
             "Wall times are measured side by side in the same run (two worker threads), so only "
             "their ratios mean something. The reduced beam is cheaper per right-hand side "

@@ -20,6 +20,14 @@ def ns(b):
     return b["real_time"] * scale
 
 
+def outcome(r):
+    if r.get("failed"):
+        return "FAILED: " + r["message"][:110]
+    if r.get("diverged"):
+        return "diverged: " + r["message"][:110]
+    return "ok"
+
+
 def main():
     out = sys.argv[1] if len(sys.argv) > 1 else "build/validation"
     figdir = os.path.join(out, "figures")
@@ -75,14 +83,16 @@ def main():
     drift = [{"integrator": r["integrator"], "accuracy": float(r["accuracy"]),
               "rel_drift": r.get("rel_drift"), "max_rel_drift": r.get("max_rel_drift"),
               "wall_s": r["wall_s"], "steps": r["steps"], "failed": r["failed"],
-              "message": r["message"], "periods": int(r["periods"])}
+              "diverged": r["diverged"], "message": r["message"], "periods": int(r["periods"])}
              for r in runs["runs"] if r["group"] == "drift"]
     stiff = [{"EA_over_EI": float(r["EA_over_EI"]), "integrator": r["integrator"],
               "wall_s": r["wall_s"], "steps": r["steps"], "failed": r["failed"],
-              "message": r["message"], "duration_s": r["duration_s"]}
+              "diverged": r["diverged"], "message": r["message"], "duration_s": r["duration_s"],
+              "end_time_s": r["end_time_s"]}
              for r in runs["runs"] if r["group"] == "stiff"]
     slender = [{"variant": r["key"], "wall_s": r["wall_s"], "steps": r["steps"],
-                "duration_s": r["duration_s"], "failed": r["failed"], "message": r["message"],
+                "duration_s": r["duration_s"], "end_time_s": r["end_time_s"],
+                "failed": r["failed"], "diverged": r["diverged"], "message": r["message"],
                 "rel_drift": r.get("rel_drift"), "max_rel_drift": r.get("max_rel_drift")}
                for r in runs["runs"] if r["group"] == "slender"]
 
@@ -296,17 +306,15 @@ def main():
     L.append("|---|---|---|---|---|")
     for r in sorted(stiff, key=lambda r: (r["EA_over_EI"], r["integrator"])):
         L.append(f"| {r['EA_over_EI']:g} | {r['integrator']} | {r['steps']} | {r['wall_s']:.2f} | "
-                 f"{'FAILED: ' + r['message'][:90] if r['failed'] else 'ok'} |")
+                 f"{outcome(r)} |")
     L.append("\n### Slender/flexible extreme\n")
     L.append("| variant | simulated [s] | steps | wall [s] | max rel. energy drift | outcome |")
     L.append("|---|---|---|---|---|---|")
     for r in slender:
         d = r["max_rel_drift"]
-        L.append(f"| {r['variant']} | {r['duration_s']:g} | {r['steps']} | {r['wall_s']:.2f} | "
-                 f"{d:.2e} | {'FAILED: ' + r['message'][:80] if r['failed'] else 'ok'} |"
-                 if d is not None else
-                 f"| {r['variant']} | {r['duration_s']:g} | {r['steps']} | {r['wall_s']:.2f} | - | "
-                 f"{'FAILED: ' + r['message'][:80] if r['failed'] else 'ok'} |")
+        ds = "-" if d is None else f"{d:.2e}"
+        L.append(f"| {r['variant']} | {r['end_time_s']:g} of {r['duration_s']:g} | {r['steps']} | "
+                 f"{r['wall_s']:.2f} | {ds} | {outcome(r)} |")
     L.append("\nTip-mass ratios m_t/(rho L) = 1e-3, 1, 1e3 (n = 8, 2 s); graded meshes whose "
              "elements shrink by 1e3 from root to tip (n = 64, 256): the smallest element sets the "
              "highest frequency and explicit steps shrink with its square; the same meshes reduced "
@@ -319,7 +327,7 @@ def main():
         md = "-" if d["max_rel_drift"] is None else f"{d['max_rel_drift']:.2e}"
         fd = "-" if d["rel_drift"] is None else f"{d['rel_drift']:.2e}"
         L.append(f"| {d['integrator']} | {d['accuracy']:g} | {md} | {fd} | {d['steps']} | "
-                 f"{d['wall_s']:.2f} | {'FAILED: ' + d['message'][:80] if d['failed'] else 'ok'} |")
+                 f"{d['wall_s']:.2f} | {outcome(d)} |")
     L.append("\n![energy drift](figures/perf_energy_drift.png)\n")
     with open(os.path.join(out, "performance.md"), "w") as f:
         f.write("\n".join(L) + "\n")
