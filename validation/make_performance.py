@@ -21,10 +21,11 @@ def ns(b):
 
 
 def outcome(r):
+    msg = " ".join(r["message"].split())
     if r.get("failed"):
-        return "FAILED: " + r["message"][:110]
+        return "FAILED: " + msg[:140]
     if r.get("diverged"):
-        return "diverged: " + r["message"][:110]
+        return "diverged: " + msg[:140]
     return "ok"
 
 
@@ -35,7 +36,7 @@ def main():
     with open(os.path.join(out, "bench_rhs.json")) as f:
         bench = json.load(f)
     with open(os.path.join(out, "performance_runs.json")) as f:
-        runs = json.load(f)
+        runs = json.load(f, strict=False)
     B = {b["name"]: b for b in bench["benchmarks"] if b.get("run_type", "iteration") == "iteration"}
 
     # ---------------------------------------------------------------- 1. RHS
@@ -49,8 +50,11 @@ def main():
     t16 = t_rhs[n_list.index(16)]
     t512 = t_rhs[n_list.index(512)]
     standalone16 = ns(B["Standalone/16"])
-    coupling16 = 7 * calc
-    rest16 = t16 - t_eval[n_list.index(16)] - coupling16
+    # Without constraints a realization makes one calcAcceleration call (A0)
+    # and forms Phi = J M^-1 J^T; what is neither beam nor bare rigid hub is
+    # the coupling and the subsystem's bookkeeping.
+    coupling16 = t16 - t_eval[n_list.index(16)] - rigid
+    rest16 = rigid
     features = {k.split("/")[1]: ns(v) for k, v in B.items() if k.startswith("Feature/")}
     chain = {int(k.split("/")[1]): ns(v) for k, v in B.items() if k.startswith("Chain/")}
 
@@ -91,6 +95,7 @@ def main():
               "end_time_s": r["end_time_s"]}
              for r in runs["runs"] if r["group"] == "stiff"]
     slender = [{"variant": r["key"], "wall_s": r["wall_s"], "steps": r["steps"],
+                "omega_max_rad_s": float(r["omega_max_rad_s"]) if "omega_max_rad_s" in r else None,
                 "duration_s": r["duration_s"], "end_time_s": r["end_time_s"],
                 "failed": r["failed"], "diverged": r["diverged"], "message": r["message"],
                 "rel_drift": r.get("rel_drift"), "max_rel_drift": r.get("max_rel_drift")}
@@ -101,7 +106,8 @@ def main():
                 "t512_over_t16": t512 / t16,
                 "embedded_over_standalone_n16": t16 / standalone16,
                 "split_n16_ns": {"beam_evaluation": t_eval[n_list.index(16)],
-                                 "coupling_7_calcAcceleration": coupling16, "rest": rest16},
+                                 "coupling_and_bookkeeping": coupling16,
+                                 "rigid_hub_realization": rest16},
                 "calcAcceleration_ns": calc, "rigid_hub_only_ns": rigid,
                 "features_n16_ns": features, "chain_ns": chain},
         "frontier": frontier,
@@ -214,14 +220,21 @@ def main():
              f"t(512)/t(16) = **{t512 / t16:.1f}** (target <= 40).")
     L.append(f"- Embedded in Simbody / standalone physics core with the hub equation at n = 16: "
              f"**{t16 / standalone16:.2f}** (target <= 2). Split of the embedded cost at n = 16: beam "
-             f"evaluation {t_eval[n_list.index(16)] / 1e3:.1f} us, coupling (7 calcAcceleration calls "
-             f"of {calc / 1e3:.2f} us) {coupling16 / 1e3:.1f} us, rest of Simbody "
-             f"{rest16 / 1e3:.1f} us (the hub alone, without beam: {rigid / 1e3:.1f} us).")
+             f"evaluation {t_eval[n_list.index(16)] / 1e3:.1f} us; Simbody's own realization of the "
+             f"bare hub (no beam) {rest16 / 1e3:.1f} us; the coupling (one calcAcceleration of "
+             f"{calc / 1e3:.2f} us for A0, the frame Jacobian and M^-1 for Phi, the 6x6 solve) and the "
+             f"subsystem's bookkeeping {coupling16 / 1e3:.1f} us.")
     if t16 / standalone16 > 2:
-        L.append(f"  The ratio misses the target: at n = 16 the beam itself costs only "
-                 f"{t_eval[n_list.index(16)] / 1e3:.1f} us and the exact coupling's 1 + 6k "
-                 f"calcAcceleration calls dominate. The ratio falls as n grows (the coupling cost "
-                 f"does not depend on n).")
+        s64 = ns(B["Standalone/64"]) if "Standalone/64" in B else None
+        s256 = ns(B["Standalone/256"]) if "Standalone/256" in B else None
+        tail = ""
+        if s64 and s256:
+            tail = (f" Measured: {t_rhs[n_list.index(64)] / s64:.2f} at n = 64 and "
+                    f"{t_rhs[n_list.index(256)] / s256:.2f} at n = 256.")
+        L.append(f"  The ratio misses the target at n = 16: the beam itself costs only "
+                 f"{t_eval[n_list.index(16)] / 1e3:.1f} us there, less than Simbody's realization "
+                 f"of the bare one-body system. The overhead does not grow with n, so the ratio "
+                 f"falls as n grows.{tail}")
     L.append("\n![rhs scaling](figures/perf_rhs_scaling.png)\n")
     L.append("Per-feature cost at n = 16 (realize to Acceleration):\n")
     L.append("| feature | us | vs CCM base |")
@@ -242,7 +255,10 @@ def main():
              f"n = {rr['n']}, {rr['integrator']}, accuracy {rr['accuracy']:g}). The rigid-segment "
              f"chain is the model a Simbody user would build without flexbeam: N rigid segments, "
              f"pins with rotational springs EI/l, lumped masses, drag and mass-proportional "
-             f"damping lumped at the segment centres.\n")
+             f"damping lumped at the segment centres. This common calibration (hinge at the start "
+             f"of each segment) is only first-order accurate in 1/N: its static compliance is "
+             f"(1 + 3/(2N) + ...) PL^3/3EI, so its frequencies, and over many cycles its phase, "
+             f"converge slowly; nothing was tuned to make it better or worse.\n")
     for case in ("example4.2_ccm_damped", "example4.1_mt0.015"):
         refkey = "reference_ex2" if case.startswith("example4.2") else "reference_ex1"
         amp = ref[refkey]["max_abs_tip_m"]
@@ -318,7 +334,16 @@ def main():
     L.append("\nTip-mass ratios m_t/(rho L) = 1e-3, 1, 1e3 (n = 8, 2 s); graded meshes whose "
              "elements shrink by 1e3 from root to tip (n = 64, 256): the smallest element sets the "
              "highest frequency and explicit steps shrink with its square; the same meshes reduced "
-             "to 5 modes run at the cost of the modes kept.\n")
+             "to 5 modes run at the cost of the modes kept. The m_t/(rho L) = 1e3 case leaves the "
+             "small-deformation range (a 1.2 t tip mass on this beam, light hub) and is stopped by "
+             "the divergence event, as it should be.\n")
+    for r in slender:
+        if r["omega_max_rad_s"]:
+            L.append(f"- {r['variant']}: highest FE frequency {r['omega_max_rad_s']:.3g} rad/s, so an "
+                     f"explicit step of about {3 / r['omega_max_rad_s']:.2g} s "
+                     f"({r['omega_max_rad_s'] / 3:.2g} steps per simulated second) for the "
+                     f"full FE model; the 5-mode model took {r['steps']} steps for {r['end_time_s']:g} s.")
+    L.append("")
     L.append(f"### Long runs: energy drift ({drift[0]['periods'] if drift else 0} periods, "
              f"undamped free hub, Example 4.2 beam reduced to 3 modes)\n")
     L.append("| integrator | accuracy | max rel. drift | final rel. drift | steps | wall [s] | outcome |")

@@ -34,7 +34,7 @@ struct Job {
 
 std::string quoted(const std::string& s) {
     std::string r = "\"";
-    for (char c : s) r += (c == '"' || c == '\\') ? '\'' : c;
+    for (char c : s) r += (c == '"' || c == '\\') ? '\'' : (c >= 0 && c < 0x20) ? ' ' : c;
     return r + "\"";
 }
 
@@ -174,7 +174,10 @@ int main(int argc, char** argv) {
         }
         for (int n : {64, 256}) {
             // Graded mesh: elements shrink geometrically by 1e3 towards the tip.
-            HubBeamRun r = example2(false, DeformationModel::CCM, n, n == 64 ? 0.05 : 0.005);
+            // The smallest element sets omega_max, and an explicit integrator's
+            // step is about 3 / omega_max: the full FE run is only attempted in
+            // the full set; both sets run the same mesh reduced to 5 modes.
+            HubBeamRun r = example2(false, DeformationModel::CCM, n, 2.0);
             std::vector<double> lengths;
             double sum = 0;
             for (int e = 0; e < n; ++e) {
@@ -185,15 +188,23 @@ int main(int argc, char** argv) {
             r.options.elementLengths = lengths;
             r.recordEnergy = true;
             r.accuracy = 1e-6;
-            r.dtOut = r.duration / 5;
-            jobs.push_back({"slender", "graded_n" + std::to_string(n), r,
-                            {{"n", std::to_string(n)}, {"grading", "1e-3"}}});
+            const double wmax =
+                flexbeam::BeamModel(r.section, r.options).naturalFrequencies().maxCoeff();
+            const std::map<std::string, std::string> tags = {
+                {"n", std::to_string(n)}, {"grading", "1e-3"}, {"omega_max_rad_s", num(wmax)},
+                {"explicit_step_estimate_s", num(3.0 / wmax)}};
+            if (full) {
+                HubBeamRun fe = r;
+                fe.duration = 0.01;
+                fe.dtOut = 0.001;
+                jobs.push_back({"slender", "graded_n" + std::to_string(n), fe, tags});
+            }
             r.options.modal.enabled = true;
             r.options.modal.numModes = 5;
-            r.duration = 2.0;
             r.dtOut = 0.01;
-            jobs.push_back({"slender", "graded_n" + std::to_string(n) + "_modal_k5", r,
-                            {{"n", std::to_string(n)}, {"grading", "1e-3"}, {"k", "5"}}});
+            auto t = tags;
+            t["k"] = "5";
+            jobs.push_back({"slender", "graded_n" + std::to_string(n) + "_modal_k5", r, t});
         }
 
         // ---- 3d. Long runs: energy drift, undamped free hub -----------------
