@@ -120,5 +120,29 @@ struct PinnedHubModel {
     }
 };
 
+// Tip deflection and hub rate of a PinnedHubModel released at hub rate
+// @p rate0 from the static tip-load shape with tip deflection @p tip0,
+// sampled every @p dt for @p samples samples (RKM at @p accuracy).
+struct Trajectory {
+    std::vector<double> tip, rate;
+};
+inline Trajectory runPinnedHub(PinnedHubModel& m, double rate0, double tip0, double accuracy,
+                               double dt, int samples) {
+    SimTK::State s = m.system.realizeTopology();
+    m.hub.setRate(s, rate0);
+    m.beam->setQ(s, toSimTK(m.beam->getModel().staticTipLoadShape(tip0)));
+    SimTK::RungeKuttaMersonIntegrator integ(m.system);
+    integ.setAccuracy(accuracy);
+    SimTK::TimeStepper ts(m.system, integ);
+    ts.initialize(s);
+    Trajectory r;
+    for (int k = 1; k <= samples; ++k) {
+        ts.stepTo(dt * k);
+        r.tip.push_back(m.beam->getTipDeflection(ts.getState()));
+        r.rate.push_back(m.hub.getRate(ts.getState()));
+    }
+    return r;
+}
+
 } // namespace flexbeam::test
 #endif

@@ -30,33 +30,16 @@ SimTK::MassProperties hubMass(double J) {
     return SimTK::MassProperties(1.0, Vec3(0), SimTK::Inertia(J / 2 + 1e-3, J / 2 + 1e-3, J));
 }
 
-struct Trajectory {
-    std::vector<double> tip, rate;
-};
-
-Trajectory runPin() {
+test::Trajectory runPin() {
     test::PinnedHubModel m(kJH, kRA, test::example2Section(), options());
     SimTK::Force::Custom(m.forces, new test::HubTorque(m.hub, torque));
-    State s = m.system.realizeTopology();
-    m.hub.setRate(s, kRate0);
-    m.beam->setQ(s, toSimTK(m.beam->getModel().staticTipLoadShape(-0.1)));
-    SimTK::RungeKuttaMersonIntegrator integ(m.system);
-    integ.setAccuracy(1e-10);
-    SimTK::TimeStepper ts(m.system, integ);
-    ts.initialize(s);
-    Trajectory r;
-    for (int k = 1; k <= 5; ++k) {
-        ts.stepTo(0.1 * k);
-        r.tip.push_back(m.beam->getTipDeflection(ts.getState()));
-        r.rate.push_back(m.hub.getRate(ts.getState()));
-    }
-    return r;
+    return test::runPinnedHub(m, kRate0, -0.1, 1e-10, 0.1, 5);
 }
 
 } // namespace
 
 TEST(HubRepresentations, FreeHubHeldByConstraintsMovesLikeAPin) {
-    const Trajectory pin = runPin();
+    const test::Trajectory pin = runPin();
     SimTK::MultibodySystem system;
     SimTK::SimbodyMatterSubsystem matter(system);
     SimTK::GeneralForceSubsystem forces(system);

@@ -32,40 +32,23 @@ BeamSection softAxialSection() {
     return s;
 }
 
-struct History {
-    std::vector<double> tip, rate;
-};
-
-History runPinned(const BeamOptions& o) {
+test::Trajectory runPinned(const BeamOptions& o) {
     test::PinnedHubModel m(1.16, 0.121, softAxialSection(), o);
-    State s = m.system.realizeTopology();
-    m.hub.setRate(s, 3.473);
-    m.beam->setQ(s, toSimTK(m.beam->getModel().staticTipLoadShape(-0.15)));
-    SimTK::RungeKuttaMersonIntegrator integ(m.system);
-    integ.setAccuracy(1e-10);
-    SimTK::TimeStepper ts(m.system, integ);
-    ts.initialize(s);
-    History r;
-    for (int k = 1; k <= 5; ++k) {
-        ts.stepTo(0.1 * k);
-        r.tip.push_back(m.beam->getTipDeflection(ts.getState()));
-        r.rate.push_back(m.hub.getRate(ts.getState()));
-    }
-    return r;
+    return test::runPinnedHub(m, 3.473, -0.15, 1e-10, 0.1, 5);
 }
 
 } // namespace
 
 TEST(ModalReduction, AllModesReproduceTheFullFiniteElementBeam) {
     const BeamOptions full = richOptions();
-    const History ref = runPinned(full);
+    const test::Trajectory ref = runPinned(full);
     for (double spin : {0.0, 3.0}) {
         BeamOptions o = full;
         o.modal.enabled = true;
         o.modal.numModes = BeamModel(softAxialSection(), full).numDofs();
         o.modal.spinRate = spin;
         o.modal.spinRadius = 0.121;
-        const History r = runPinned(o);
+        const test::Trajectory r = runPinned(o);
         double maxTip = 0, maxRate = 0;
         for (std::size_t k = 0; k < ref.tip.size(); ++k) {
             maxTip = std::max(maxTip, std::abs(r.tip[k] - ref.tip[k]));

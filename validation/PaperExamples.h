@@ -15,6 +15,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace flexbeam::validation {
@@ -105,6 +106,38 @@ inline double zeroCrossingFrequency(const Series& s, double t0) {
     }
     if (crossings.size() < 3) return std::nan("");
     return 0.5 * double(crossings.size() - 1) / (crossings.back() - crossings.front());
+}
+
+// Command line shared by the validation programs: [--out DIR] [--full] [--threads N].
+struct CommandLine {
+    std::string out = "build/validation";
+    bool full = false;
+    unsigned threads = 2;
+    bool ok = true;
+};
+inline CommandLine parseCommandLine(int argc, char** argv) {
+    CommandLine c;
+    c.threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--out" && i + 1 < argc)
+            c.out = argv[++i];
+        else if (a == "--full")
+            c.full = true;
+        else if (a == "--threads" && i + 1 < argc)
+            c.threads = unsigned(std::max(1, std::atoi(argv[++i])));
+        else
+            c.ok = false;
+    }
+    return c;
+}
+
+// RMS over time of the tip-deflection difference of two series, m.
+inline double rmsTipError(const Series& a, const Series& ref) {
+    const std::size_t n = std::min(a.tip.size(), ref.tip.size());
+    double s2 = 0;
+    for (std::size_t k = 0; k < n; ++k) s2 += std::pow(a.tip[k] - ref.tip[k], 2);
+    return n ? std::sqrt(s2 / double(n)) : NAN;
 }
 
 // A number for JSON: 6 significant digits, null if not finite.

@@ -67,22 +67,14 @@ const char* modelName(DeformationModel m) { return m == DeformationModel::CCM ? 
 
 int main(int argc, char** argv) {
     try {
-        std::filesystem::path out = "build/validation";
-        bool full = false;
-        unsigned threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
-        for (int i = 1; i < argc; ++i) {
-            const std::string a = argv[i];
-            if (a == "--out" && i + 1 < argc)
-                out = argv[++i];
-            else if (a == "--full")
-                full = true;
-            else if (a == "--threads" && i + 1 < argc)
-                threads = unsigned(std::max(1, std::atoi(argv[++i])));
-            else {
-                std::cerr << "usage: paper_validation [--out DIR] [--full] [--threads N]\n";
-                return 2;
-            }
+        const CommandLine cl = parseCommandLine(argc, argv);
+        if (!cl.ok) {
+            std::cerr << "usage: paper_validation [--out DIR] [--full] [--threads N]\n";
+            return 2;
         }
+        const std::filesystem::path out = cl.out;
+        const bool full = cl.full;
+        const unsigned threads = cl.threads;
         std::filesystem::create_directories(out / "data");
         const std::vector<int> meshes = full ? std::vector<int>{4, 8, 16, 32}
                                              : std::vector<int>{4, 8, 16};
@@ -266,12 +258,6 @@ int main(int argc, char** argv) {
         }
 
         // Modal reduction metrics against the FE beam (n = headline).
-        auto rmsError = [](const Series& a, const Series& b) {
-            double s2 = 0;
-            std::size_t n = std::min(a.tip.size(), b.tip.size());
-            for (std::size_t k = 0; k < n; ++k) s2 += std::pow(a.tip[k] - b.tip[k], 2);
-            return std::sqrt(s2 / double(n));
-        };
         const std::string feKey1 = "ex1_mt0.015_ccm_n" + std::to_string(headline);
         const std::string feKey2 = "ex2_ccm_damped_n" + std::to_string(headline);
         auto residualFrequency = [&](const Series& s) {
@@ -284,7 +270,7 @@ int main(int argc, char** argv) {
             const RunResult& r = results.at("ex1_modal_k" + std::to_string(k));
             modalJson << "\"k" << k << "\": {\"f_hz\": " << num(residualFrequency(r.series))
                       << ", \"tip_rms_error_m\": "
-                      << num(rmsError(r.series, results.at(feKey1).series))
+                      << num(rmsTipError(r.series, results.at(feKey1).series))
                       << ", \"wall_s\": " << num(r.wallSeconds) << ", \"steps\": " << r.steps
                       << "}, ";
         }
@@ -302,7 +288,7 @@ int main(int argc, char** argv) {
             for (int k : {1, 2, 3, 5, 8}) {
                 const RunResult& r = results.at(std::string("ex2_") + basis + "_k" + std::to_string(k));
                 modalJson << "\"k" << k << "\": {\"tip_rms_error_m\": "
-                          << num(rmsError(r.series, results.at(feKey2).series))
+                          << num(rmsTipError(r.series, results.at(feKey2).series))
                           << ", \"wall_s\": " << num(r.wallSeconds) << ", \"steps\": " << r.steps
                           << "}" << (k == 8 ? "" : ", ");
             }
@@ -458,7 +444,7 @@ int main(int argc, char** argv) {
                     results.at(feKey2).wallSeconds);
         for (int k : {1, 2, 3, 5, 8}) {
             const RunResult& r = results.at("ex2_modal_k" + std::to_string(k));
-            std::printf(" k=%d %.1e m / %.2f s", k, rmsError(r.series, results.at(feKey2).series),
+            std::printf(" k=%d %.1e m / %.2f s", k, rmsTipError(r.series, results.at(feKey2).series),
                         r.wallSeconds);
         }
         std::printf("\n\n%zu simulations in %.1f s wall. Results in %s\n", jobs.size(), wallTotal,

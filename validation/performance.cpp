@@ -38,33 +38,19 @@ std::string quoted(const std::string& s) {
     return r + "\"";
 }
 
-double rmsError(const Series& a, const Series& ref) {
-    const std::size_t n = std::min(a.tip.size(), ref.tip.size());
-    double s2 = 0;
-    for (std::size_t k = 0; k < n; ++k) s2 += std::pow(a.tip[k] - ref.tip[k], 2);
-    return n ? std::sqrt(s2 / double(n)) : NAN;
-}
 
 } // namespace
 
 int main(int argc, char** argv) {
     try {
-        std::filesystem::path out = "build/validation";
-        bool full = false;
-        unsigned threads = std::max(1u, std::min(2u, std::thread::hardware_concurrency()));
-        for (int i = 1; i < argc; ++i) {
-            const std::string a = argv[i];
-            if (a == "--out" && i + 1 < argc)
-                out = argv[++i];
-            else if (a == "--full")
-                full = true;
-            else if (a == "--threads" && i + 1 < argc)
-                threads = unsigned(std::max(1, std::atoi(argv[++i])));
-            else {
-                std::cerr << "usage: performance [--out DIR] [--full] [--threads N]\n";
-                return 2;
-            }
+        const CommandLine cl = parseCommandLine(argc, argv);
+        if (!cl.ok) {
+            std::cerr << "usage: performance [--out DIR] [--full] [--threads N]\n";
+            return 2;
         }
+        const std::filesystem::path out = cl.out;
+        const bool full = cl.full;
+        const unsigned threads = cl.threads;
         std::filesystem::create_directories(out);
         std::vector<Job> jobs;
         const int refN = full ? 64 : 16;
@@ -289,7 +275,7 @@ int main(int argc, char** argv) {
             if (job.group.rfind("frontier_ex", 0) == 0) {
                 const RunResult* ref = refs.at("reference_ex" + job.group.substr(11));
                 js << ", \"rms_error_m\": "
-                   << num(r.failed || r.diverged ? NAN : rmsError(r.series, ref->series));
+                   << num(r.failed || r.diverged ? NAN : rmsTipError(r.series, ref->series));
             }
             if (!r.series.energy.empty()) {
                 const double E0 = r.series.energy.front();
