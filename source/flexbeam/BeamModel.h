@@ -29,7 +29,8 @@ expanded to second order in the deformation, as the paper does:
     M qdd = f(q, qd, V) - E(q) A                        (q equations, eq. 24)
     W = W_applied - (M_rig(q) A + b(q, qd, V) + E(q)^T qdd)   (hub reaction)
 M is constant, symmetric positive definite and banded; E has three non-zero
-columns (alpha_z, a_x, a_y). Evaluation costs O(n). */
+columns (alpha_z, a_x, a_y). Evaluation costs O(n); with modal reduction
+(ModalOptions) the same equations run on projected k x k operators, O(k^2). */
 
 #include "flexbeam/BandMatrix.h"
 
