@@ -30,6 +30,22 @@ inline BeamSection example1Section() {
     return s;
 }
 
+// Total energy of a model with beams: rigid kinetic + beam kinetic +
+// potential (the beams' strain and gravity energy is in the system's).
+inline double totalEnergy(const SimTK::MultibodySystem& system, const BeamSubsystem& beams,
+                          const SimTK::State& s) {
+    system.realize(s, SimTK::Stage::Dynamics);
+    return system.calcKineticEnergy(s) + beams.calcKineticEnergy(s) +
+           system.calcPotentialEnergy(s);
+}
+
+// Total spatial momentum about Ground's origin: rigid bodies + beams.
+inline SimTK::SpatialVec totalMomentum(const SimTK::SimbodyMatterSubsystem& matter,
+                                       const BeamSubsystem& beams, const SimTK::State& s) {
+    matter.getSystem().realize(s, SimTK::Stage::Velocity);
+    return matter.calcSystemMomentumAboutGroundOrigin(s) + beams.calcMomentumAboutGroundOrigin(s);
+}
+
 // Classical RK4 on y' = f(t, y) from t0 to t1 with n steps.
 inline Eigen::VectorXd rk4(const std::function<Eigen::VectorXd(double, const Eigen::VectorXd&)>& f,
                            Eigen::VectorXd y, double t0, double t1, int n) {
@@ -108,15 +124,9 @@ struct PinnedHubModel {
         beam = std::make_unique<Beam>(beams, hub, SimTK::Transform(SimTK::Vec3(rA, 0, 0)),
                                       section, options);
     }
-    double totalEnergy(const SimTK::State& s) const {
-        system.realize(s, SimTK::Stage::Dynamics);
-        return system.calcKineticEnergy(s) + beams.calcKineticEnergy(s) +
-               system.calcPotentialEnergy(s);
-    }
+    double totalEnergy(const SimTK::State& s) const { return test::totalEnergy(system, beams, s); }
     SimTK::SpatialVec totalMomentum(const SimTK::State& s) const {
-        system.realize(s, SimTK::Stage::Velocity);
-        return matter.calcSystemMomentumAboutGroundOrigin(s) +
-               beams.calcMomentumAboutGroundOrigin(s);
+        return test::totalMomentum(matter, beams, s);
     }
 };
 

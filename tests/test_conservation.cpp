@@ -122,15 +122,9 @@ struct TumblingModel {
         b->setQ(s, toSimTK(b->getModel().staticTipLoadShape(-0.008)));
         return s;
     }
-    double energy(const State& s) const {
-        system.realize(s, SimTK::Stage::Dynamics);
-        return system.calcKineticEnergy(s) + beams.calcKineticEnergy(s) +
-               system.calcPotentialEnergy(s);
-    }
+    double energy(const State& s) const { return test::totalEnergy(system, beams, s); }
     SimTK::SpatialVec momentum(const State& s) const {
-        system.realize(s, SimTK::Stage::Velocity);
-        return matter.calcSystemMomentumAboutGroundOrigin(s) +
-               beams.calcMomentumAboutGroundOrigin(s);
+        return test::totalMomentum(matter, beams, s);
     }
 };
 

@@ -181,15 +181,8 @@ TEST(MultipleBeams, BeamsOnTwoBodiesOfAChainAreCoupledExactly) {
     integ.setAccuracy(accuracy);
     SimTK::TimeStepper ts(system, integ);
     ts.initialize(s);
-    auto energy = [&](const State& st) {
-        system.realize(st, SimTK::Stage::Dynamics);
-        return system.calcKineticEnergy(st) + beams.calcKineticEnergy(st) +
-               system.calcPotentialEnergy(st);
-    };
-    auto Lz = [&](const State& st) {
-        return matter.calcSystemMomentumAboutGroundOrigin(st)[0][2] +
-               beams.calcMomentumAboutGroundOrigin(st)[0][2];
-    };
+    auto energy = [&](const State& st) { return test::totalEnergy(system, beams, st); };
+    auto Lz = [&](const State& st) { return test::totalMomentum(matter, beams, st)[0][2]; };
     const double E0 = energy(ts.getState()), L0 = Lz(ts.getState());
     ts.stepTo(0.3);
     EXPECT_EQ(beams.getNumForwardDynamicsCalls(ts.getState()), 1); // no constraints: J M^-1 J^T

@@ -136,15 +136,8 @@ TEST(ModalReduction, FewModesConserveEnergyAndAllSixMomentaOnATumblingHub) {
     integ.setAccuracy(accuracy);
     SimTK::TimeStepper ts(system, integ);
     ts.initialize(s);
-    auto energy = [&](const State& st) {
-        system.realize(st, SimTK::Stage::Dynamics);
-        return system.calcKineticEnergy(st) + beams.calcKineticEnergy(st) +
-               system.calcPotentialEnergy(st);
-    };
-    auto momentum = [&](const State& st) {
-        return matter.calcSystemMomentumAboutGroundOrigin(st) +
-               beams.calcMomentumAboutGroundOrigin(st);
-    };
+    auto energy = [&](const State& st) { return test::totalEnergy(system, beams, st); };
+    auto momentum = [&](const State& st) { return test::totalMomentum(matter, beams, st); };
     const double E0 = energy(ts.getState());
     const SimTK::SpatialVec P0 = momentum(ts.getState());
     ts.stepTo(0.5);
