@@ -171,18 +171,19 @@ Transform BeamSubsystem::Guts::X_GF(const State& s, int b) const {
     return matter().getMobilizedBody(beams_[b].hub).getBodyTransform(s) * beams_[b].X_BF;
 }
 
-FrameMotion BeamSubsystem::Guts::frameMotion(const State& s, int b) const {
+BeamSubsystem::Guts::RootKinematics BeamSubsystem::Guts::rootKinematics(const State& s,
+                                                                       int b) const {
     const MobilizedBody& mb = matter().getMobilizedBody(beams_[b].hub);
     const Transform& X_GB = mb.getBodyTransform(s);
     const SpatialVec& V_GB = mb.getBodyVelocity(s);
-    const Rotation R_GF = X_GB.R() * beams_[b].X_BF.R();
-    const Vec3 p_BF_G = X_GB.R() * beams_[b].X_BF.p();
-    const Vec3 w = V_GB[0];
-    const Vec3 vF = V_GB[1] + w % p_BF_G;
-    FrameMotion V;
-    V.omega = toEigen(~R_GF * w);
-    V.velocity = toEigen(~R_GF * vF);
-    return V;
+    RootKinematics k;
+    k.R_GF = X_GB.R() * beams_[b].X_BF.R();
+    k.p_BF_G = X_GB.R() * beams_[b].X_BF.p();
+    k.w_G = V_GB[0];
+    const Vec3 vF = V_GB[1] + k.w_G % k.p_BF_G;
+    k.V.omega = toEigen(~k.R_GF * k.w_G);
+    k.V.velocity = toEigen(~k.R_GF * vF);
+    return k;
 }
 
 double BeamSubsystem::Guts::gravityPotential(const State& s, int b) const {
@@ -316,19 +317,17 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
     Eigen::MatrixXd Lam = Eigen::MatrixXd::Zero(6 * H, 6 * H);
     for (int b = 0; b < numBeams(); ++b) {
         const BeamRecord& r = beams_[b];
-        const MobilizedBody& mb = mat.getMobilizedBody(r.hub);
-        const Transform& X_GB = mb.getBodyTransform(s);
-        const Vec3 w = mb.getBodyVelocity(s)[0];
-        const Rotation R_GF = X_GB.R() * r.X_BF.R();
-        const Vec3 p_G = X_GB.R() * r.X_BF.p();
+        const RootKinematics k = rootKinematics(s, b);
+        const Vec3& w = k.w_G;
+        const Vec3& p_G = k.p_BF_G;
         BeamCache& bc = cache.beams[b];
         const Eigen::VectorXd qb = q(s, b), qdb = qd(s, b);
         if (!qb.allFinite() || !qdb.allFinite()) {
             recordDivergence(describeDivergence(s));
             throw std::runtime_error(divergence_);
         }
-        bc.dynamics = r.model->evaluate(qb, qdb, frameMotion(s, b));
-        const Eigen::Matrix3d R_FG = toEigen(R_GF).transpose();
+        bc.dynamics = r.model->evaluate(qb, qdb, k.V);
+        const Eigen::Matrix3d R_FG = toEigen(k.R_GF).transpose();
         bc.Phi.setZero();
         bc.Phi.block<3, 3>(0, 0) = R_FG;
         bc.Phi.block<3, 3>(3, 0) = -R_FG * crossMatrix(p_G);

@@ -53,7 +53,15 @@ public:
     Eigen::VectorXd q(const SimTK::State& s, int b) const;
     Eigen::VectorXd qd(const SimTK::State& s, int b) const;
     void setQ(SimTK::State& s, int b, const Eigen::VectorXd& q, bool rates) const;
-    FrameMotion frameMotion(const SimTK::State& s, int b) const;
+    /** Kinematics of beam b's root frame F (Stage::Velocity). */
+    struct RootKinematics {
+        SimTK::Rotation R_GF;
+        SimTK::Vec3 p_BF_G; ///< hub origin to F's origin, in Ground
+        SimTK::Vec3 w_G;    ///< hub angular velocity, in Ground
+        FrameMotion V;      ///< (omega, v) of F, in F
+    };
+    RootKinematics rootKinematics(const SimTK::State& s, int b) const;
+    FrameMotion frameMotion(const SimTK::State& s, int b) const { return rootKinematics(s, b).V; }
     SimTK::Transform X_GF(const SimTK::State& s, int b) const;
     double gravityPotential(const SimTK::State& s, int b) const;
     SimTK::SpatialVec momentumInGround(const SimTK::State& s, int b) const;
