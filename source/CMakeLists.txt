@@ -8,11 +8,14 @@ add_library(flexbeam
     flexbeam/InertiaAssembly.cpp
     flexbeam/Equations.cpp
     flexbeam/ModalReduction.cpp
+    flexbeam/SectionLoads.cpp
     flexbeam/BeamModel.cpp
     flexbeam/BeamSubsystem.cpp
     flexbeam/Coupling.cpp
     flexbeam/CarriedBodies.cpp
     flexbeam/Beam.cpp
+    flexbeam/BeamLoads.cpp
+    flexbeam/BeamMeasure.cpp
     flexbeam/Visualization.cpp
 )
 add_library(flexbeam::flexbeam ALIAS flexbeam)

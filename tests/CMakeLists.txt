@@ -25,6 +25,8 @@ flexbeam_test(test_attached_body)
 flexbeam_test(test_carried_bodies)
 flexbeam_test(test_beam3d)
 flexbeam_test(test_beam3d_simbody)
+flexbeam_test(test_section_loads)
+flexbeam_test(test_section_loads_simbody)
 
 # The exported CMake package works for a downstream Release build.
 add_test(NAME InstalledPackage.ConsumerBuildsAndRunsInRelease

@@ -145,6 +145,50 @@ public:
     Ground's origin, in Ground (angular kg m^2/s; linear kg m/s). */
     SimTK::SpatialVec calcMomentumAboutGroundOrigin(const SimTK::State& state) const;
 
+    /** @name Loads along the beam (Stage::Acceleration)
+    Section forces, the root reaction and fibre stresses: outputs computed
+    only when asked for (they cost nothing otherwise). Sign convention and
+    frames: SectionLoads.h and the README ("Loads along the beam"). Each
+    throws std::logic_error if @p state is not realized to
+    Stage::Acceleration and std::invalid_argument for a station outside
+    [0, L]. */
+    ///@{
+    /** The loads at station @p x (m, in [0, L]) in the section frame S
+    (findSectionTransformInGround()): what the outboard part [x, L] (with
+    the tip mass and the carried bodies on it) exerts on the inboard part.
+    ForceSummation (default): the outboard part's gravity, drag and carried
+    loads minus the rate of its momentum, consistent with the equations of
+    motion at any mesh; O(n) work and allocation per call. Displacement:
+    EI w'' and its derivatives, O(1), converging under mesh refinement (see
+    the README for measured orders). At x = 0, F and S coincide and
+    ForceSummation gives the beam's load on its hub (calcRootReaction()). */
+    SectionLoads calcSectionLoads(const SimTK::State& state, double x,
+                                  SectionLoadMethod method =
+                                      SectionLoadMethod::ForceSummation) const;
+    /** The spatial force the beam (with everything it carries) exerts on its
+    hub body, in Ground, moment about the hub body's origin (the convention
+    of Simbody's body forces), N m and N: the reaction the coupling solves. */
+    SimTK::SpatialVec calcRootReaction(const SimTK::State& state) const;
+    /** The largest normal stress at the extreme fibres of station @p x, Pa:
+    |N| / A + |M_z| / W_z (+ |M_y| / W_y for a beam bending out of its plane)
+    from BeamSection::stress (maxFibreStress()); throws
+    std::invalid_argument if those section data are missing. */
+    double calcFibreStress(const SimTK::State& state, double x,
+                           SectionLoadMethod method =
+                               SectionLoadMethod::ForceSummation) const;
+    /** Where along the beam the fibre stress peaks. */
+    struct StressPeak {
+        double stress = 0;  ///< Pa
+        double station = 0; ///< m
+    };
+    /** The largest calcFibreStress() over the nodes x_0 .. x_n (the left
+    element's value at interior nodes for the Displacement method), with
+    the node where it occurs. ForceSummation costs O(n^2) per call. */
+    StressPeak calcMaxFibreStress(const SimTK::State& state,
+                                  SectionLoadMethod method =
+                                      SectionLoadMethod::ForceSummation) const;
+    ///@}
+
 private:
     BeamSubsystem::Guts* guts_;
     int index_;

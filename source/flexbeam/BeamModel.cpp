@@ -165,13 +165,9 @@ BeamModel::BeamModel(const BeamSection& section, const BeamOptions& options,
                         section.rotaryInertiaZ),
         options.bendingRotaryInertia);
     detail::add(fe_.kinetic, sections);
-    const TipInertia& J = options.tipInertia;
-    AttachedBody tipBody; // massless: the tip mass is a point of the centroid's density
-    tipBody.station = tipX_;
-    tipBody.inertia << J.xx, J.xy, J.xz, J.xy, J.yy, J.yz, J.xz, J.yz,
-        J.zz + options.tipRotaryInertia;
-    if (tipBody.inertia.cwiseAbs().maxCoeff() > 0)
-        detail::foldAttachment(fe_.kinetic, detail::attachmentCoefficients(tipBody),
+    const AttachedBody tipJ = tipBody();
+    if (tipJ.inertia.cwiseAbs().maxCoeff() > 0)
+        detail::foldAttachment(fe_.kinetic, detail::attachmentCoefficients(tipJ),
                                detail::sectionRows(mesh_, tipX_), BandMatrix(), kd);
     totalMass_ = fe_.kinetic.mass;
     for (const AttachedBody& b : bodies_) {
@@ -181,22 +177,8 @@ BeamModel::BeamModel(const BeamSection& section, const BeamOptions& options,
         totalMass_ += b.mass;
     }
     // What a scene does not use is not assembled.
-    if (options.linearDrag > 0)
-        fe_.unitLine = detail::translationalInertia(
-            assembleMoments(mesh_, model, [](double) { return 1.0; }, {}));
-    if (options.quadraticDrag > 0) {
-        std::vector<double> stations;
-        for (int j = 0; j < kDragStations; ++j)
-            stations.push_back(options.length * j / (kDragStations - 1));
-        const double h = options.length / (kDragStations - 1);
-        for (int j = 0; j < kDragStations; ++j) {
-            const double xj = stations[j];
-            fe_.dragStations.push_back(detail::translationalInertia(assembleMoments(
-                mesh_, model,
-                [xj, h](double x) { return std::max(0.0, 1.0 - std::abs(x - xj) / h); }, {},
-                stations)));
-        }
-    }
+    detail::assembleDragInertia(mesh_, options, kDragStations, 0.0, fe_.unitLine,
+                                fe_.dragStations);
 
     fe_.stiffness = assembleStiffness(mesh_, section);
     // Rayleigh damping multiplies the beam's own mass (centroid and sections).
@@ -209,6 +191,16 @@ BeamModel::BeamModel(const BeamSection& section, const BeamOptions& options,
     detail::precomputeSolves(fe_);
     if (options.modal.enabled)
         buildModalBasis();
+}
+
+AttachedBody BeamModel::tipBody() const {
+    // Massless: the tip mass is a point of the centroid's density.
+    const TipInertia& J = options_.tipInertia;
+    AttachedBody tip;
+    tip.station = tipX_;
+    tip.inertia << J.xx, J.xy, J.xz, J.xy, J.yy, J.yz, J.xz, J.yz,
+        J.zz + options_.tipRotaryInertia;
+    return tip;
 }
 
 Eigen::VectorXd BeamModel::toFE(const Eigen::VectorXd& x) const {

@@ -41,6 +41,7 @@ the same equations run on projected k x k operators, O(k^2). */
 #include "flexbeam/BeamMesh.h"
 #include "flexbeam/BeamOptions.h"
 #include "flexbeam/MassMoments.h"
+#include "flexbeam/SectionLoads.h"
 #include "flexbeam/Spatial.h"
 #include "flexbeam/detail/Operators.h"
 #include "flexbeam/detail/SecondOrderInertia.h"
@@ -191,6 +192,39 @@ public:
     /** FE: out-of-plane curvature w3'' at x, 1/m; 0 for a planar beam. */
     double outOfPlaneCurvature(const Eigen::VectorXd& q, double x) const;
 
+    /** Generalized: the load that the part [@p station, L] of the beam (with
+    the tip mass and body and the attached bodies at stations >= @p station)
+    exerts on the rest, as a spatial force (moment about F's origin; force)
+    in F: its gravity, drag and port wrenches minus the rate of its momentum,
+    from its second-order kinetic energy (SectionLoads.h, source/DESIGN.md
+    §7). @p xdd are the accelerations, @p A the effective acceleration
+    (alpha, a - g) of F, in F, @p portWrenches the wrenches on the beam at the
+    attached bodies' sections (BeamDynamics; empty: none). At station 0 it
+    is the beam's whole load on its hub, W of BeamDynamics. Allocates and
+    assembles O(n): an output, not for the right-hand side. Throws
+    std::invalid_argument for a station outside [0, L] or sizes that do not
+    match. */
+    Vector6d outboardLoad(double station, const Eigen::VectorXd& x,
+                          const Eigen::VectorXd& xd, const Eigen::VectorXd& xdd,
+                          const FrameMotion& V, const Vector6d& A,
+                          const std::vector<Vector6d>& portWrenches = {}) const;
+    /** Generalized: the section loads at @p station (SectionLoads.h: outboard
+    part on inboard part, in the section frame) by @p method. The arguments
+    are those of outboardLoad(); the Displacement method uses only @p x,
+    except for the axial force of a beam without axial DOFs. */
+    SectionLoads sectionLoads(double station, const Eigen::VectorXd& x,
+                              const Eigen::VectorXd& xd, const Eigen::VectorXd& xdd,
+                              const FrameMotion& V, const Vector6d& A,
+                              const std::vector<Vector6d>& portWrenches = {},
+                              SectionLoadMethod method =
+                                  SectionLoadMethod::ForceSummation) const;
+    /** FE: the Displacement-method loads at @p station from q alone: M_z =
+    EI_z w2'', M_y = -EI_y w3'', V_y = -EI_z w2''', V_z = -EI_y w3''', T = GJ
+    phi' and N = EA w1' (N = 0 without axial DOFs), in the section frame, of
+    the element containing the station (the left one at an interior node).
+    Throws std::invalid_argument for a station outside [0, L]. */
+    SectionLoads elasticSectionLoads(const Eigen::VectorXd& q, double station) const;
+
     /** The divergence limit in use, m (BeamOptions::divergenceLimit or L). */
     double divergenceLimit() const;
     /** FE: limit - max nodal transverse deflection (|w2|, |w3|), m: negative
@@ -233,6 +267,11 @@ private:
     Eigen::VectorXd modalFrequencies_;
 
     void buildModalBasis();
+    /** FE T2 of the part [from, L] (outboardLoad()). */
+    detail::SecondOrderInertia<BandMatrix> inertiaBeyond(double from) const;
+    /** The tip mass's rotational inertia (TipInertia and tipRotaryInertia)
+    as a massless body at the tip-mass station. */
+    AttachedBody tipBody() const;
 };
 
 } // namespace flexbeam

@@ -98,6 +98,15 @@ void validateBeamInput(const BeamSection& s, const BeamOptions& o) {
         requireNonNegative("BeamSection.polarInertiaPerLength (rho I_p)",
                            s.polarInertiaPerLength, "kg m");
     }
+    // Stress data are optional (NaN: not given) but, when given, physical.
+    if (!std::isnan(s.stress.area))
+        requirePositive("BeamSection.stress.area", s.stress.area, "m^2");
+    if (!std::isnan(s.stress.sectionModulusZ))
+        requirePositive("BeamSection.stress.sectionModulusZ", s.stress.sectionModulusZ,
+                        "m^3");
+    if (!std::isnan(s.stress.sectionModulusY))
+        requirePositive("BeamSection.stress.sectionModulusY", s.stress.sectionModulusY,
+                        "m^3");
     requireNonNegative("BeamSection.rotaryInertiaY (rho I_y)", s.rotaryInertiaY, "kg m");
     requireNonNegative("BeamSection.rotaryInertiaZ (rho I_z)", s.rotaryInertiaZ, "kg m");
     if (o.bendingRotaryInertia) {

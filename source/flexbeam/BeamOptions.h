@@ -4,6 +4,8 @@
 What a beam is made of and how it is modelled: section properties, options and
 their validation. SI units throughout. */
 
+#include "flexbeam/SectionLoads.h"
+
 #include <limits>
 #include <string>
 #include <vector>
@@ -51,6 +53,8 @@ struct BeamSection {
     (a Rayleigh beam). */
     double rotaryInertiaY = 0;
     double rotaryInertiaZ = 0; ///< see rotaryInertiaY
+    /** Optional section data for stresses (Beam::calcMaxFibreStress()). */
+    StressSection stress;
 };
 
 /** Rayleigh damping coefficients of one DOF family; NaN means the same as

@@ -408,4 +408,33 @@ int BeamSubsystem::Guts::realizeSubsystemAccelerationImpl(const State& s) const 
     return 0;
 }
 
+BeamSubsystem::Guts::LoadState BeamSubsystem::Guts::loadState(const State& s, int b,
+                                                            const char* caller) const {
+    // The subsystems' stages, not the system's: event triggers and measures
+    // are evaluated while the system is still completing the stage.
+    const Stage stage = std::min(s.getSubsystemStage(matter().getMySubsystemIndex()),
+                                 s.getSubsystemStage(getMySubsystemIndex()));
+    if (stage < Stage::Acceleration)
+        throw std::logic_error(std::string("flexbeam::Beam::") + caller +
+                               ": the state must be realized to Stage::Acceleration (it is "
+                               "at Stage::" +
+                               stage.getName() +
+                               "); call system.realize(state, SimTK::Stage::Acceleration)");
+    const DynamicsCache& cache =
+        Value<DynamicsCache>::downcast(getCacheEntry(s, dynamicsCache_)).get();
+    const BeamCache& bc = cache.beams[b];
+    LoadState l;
+    l.x = q(s, b);
+    l.xd = qd(s, b);
+    l.V = frameMotion(s, b);
+    const Vector6d A_B =
+        toEigen(matter().getMobilizedBody(beams_[b].hub).getBodyAcceleration(s));
+    l.A = bc.Phi * A_B + bc.kappa;
+    l.ports = bc.portWrench;
+    l.xdd = bc.dynamics.accelerations(l.A, l.ports);
+    l.Phi = bc.Phi;
+    l.dynamics = &bc.dynamics;
+    return l;
+}
+
 } // namespace flexbeam

@@ -64,14 +64,7 @@ BeamDynamics evaluateEquations(const Ops& ops, const BeamOptions& o,
     f += drag.onCoordinates;
 
     // Hub reaction: velocity-dependent terms b = d/dt(momentum) at A = 0, qdd = 0.
-    Vector6d W0;
-    W0 << w, Eigen::Vector3d::Zero();
-    const Vector6d P = s.A * W0 + s.E.transpose() * qd;
-    const Matrix6d Adot = spatialInertiaOf(s.rate, 0.0);
-    Vector6d b = Adot * W0 + s.Edot_qd;
-    b.head<3>() += w.cross(P.head<3>());
-    b.tail<3>() += w.cross(P.tail<3>());
-    const Vector6d W = drag.onHub - b;
+    const Vector6d W = drag.onHub - momentumRateTerms(s, qd, w);
 
     // Accelerations: only the q-dependent parts of E need a solve; M^-1 of
     // the constant parts is precomputed.

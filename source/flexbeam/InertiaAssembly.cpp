@@ -3,6 +3,9 @@
 #include "flexbeam/detail/Quadrature.h"
 #include "flexbeam/detail/RigidAttachment.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace flexbeam::detail {
 
 namespace {
@@ -77,7 +80,7 @@ SecondOrderInertia<BandMatrix> translationalInertia(const MassMoments& mm) {
 }
 
 void addSectionRotaryInertia(SecondOrderInertia<BandMatrix>& t, const BeamMesh& mesh,
-                             const Eigen::Vector3d& j, bool withSlopes) {
+                             const Eigen::Vector3d& j, bool withSlopes, double from) {
     if (j.cwiseAbs().maxCoeff() == 0)
         return;
     // A massless rigid lamina of inertia diag(j) dx at every point: the
@@ -88,13 +91,41 @@ void addSectionRotaryInertia(SecondOrderInertia<BandMatrix>& t, const BeamMesh& 
     const std::vector<double>& nodes = mesh.nodes();
     const BandMatrix none;
     for (int e = 0; e < mesh.numElements(); ++e) {
-        const double a = nodes[e], h = 0.5 * (nodes[e + 1] - a);
+        if (nodes[e + 1] <= from)
+            continue;
+        const double a = std::max(nodes[e], from), h = 0.5 * (nodes[e + 1] - a);
         for (int g = 0; g < kGauss; ++g) {
             Eigen::Matrix<double, 6, Eigen::Dynamic> S =
                 sectionRows(mesh, a + h * (1 + kGaussX[g]));
             if (!withSlopes) // the section's rotation is Rx(phi) alone
                 S.bottomRows<2>().setZero();
             foldAttachment(t, k, S, none, mesh.halfBandwidth(), h * kGaussW[g]);
+        }
+    }
+}
+
+void assembleDragInertia(const BeamMesh& mesh, const BeamOptions& o, int numStations,
+                         double from, SecondOrderInertia<BandMatrix>& unitLine,
+                         std::vector<SecondOrderInertia<BandMatrix>>& hats) {
+    unitLine = {};
+    hats.clear();
+    const double L = o.length;
+    if (o.linearDrag > 0)
+        unitLine = translationalInertia(assembleMoments(
+            mesh, o.model, [from](double x) { return x >= from ? 1.0 : 0.0; }, {}, {from}));
+    if (o.quadraticDrag > 0) {
+        std::vector<double> breaks{from};
+        for (int j = 0; j < numStations; ++j)
+            breaks.push_back(L * j / (numStations - 1));
+        const double h = L / (numStations - 1);
+        for (int j = 0; j < numStations; ++j) {
+            const double xj = breaks[j + 1];
+            hats.push_back(translationalInertia(assembleMoments(
+                mesh, o.model,
+                [xj, h, from](double x) {
+                    return x >= from ? std::max(0.0, 1.0 - std::abs(x - xj) / h) : 0.0;
+                },
+                {}, breaks)));
         }
     }
 }

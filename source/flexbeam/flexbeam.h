@@ -3,6 +3,7 @@
 /** @file
 Umbrella header: the whole public API of flexbeam. */
 #include "flexbeam/Beam.h"
+#include "flexbeam/BeamMeasure.h"
 #include "flexbeam/BeamModel.h"
 #include "flexbeam/BeamSubsystem.h"
 #include "flexbeam/Visualization.h"

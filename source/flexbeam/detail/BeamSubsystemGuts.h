@@ -112,6 +112,21 @@ public:
     double gravityPotential(const SimTK::State& s, int b) const;
     SimTK::SpatialVec momentumInGround(const SimTK::State& s, int b) const;
 
+    /** What beam b's load outputs need (Stage::Acceleration, else throws
+    std::logic_error naming @p caller): its generalized coordinates, rates and
+    accelerations, the root motion V and effective acceleration A (in F), the
+    port wrenches, Phi (A_F = Phi A_B + kappa: F's wrenches map to the hub's
+    origin in Ground by Phi^T) and the beam's dynamics of this state. */
+    struct LoadState {
+        Eigen::VectorXd x, xd, xdd;
+        FrameMotion V;
+        Vector6d A;
+        std::vector<Vector6d> ports;
+        Matrix6d Phi;
+        const BeamDynamics* dynamics = nullptr;
+    };
+    LoadState loadState(const SimTK::State& s, int b, const char* caller) const;
+
     /** How carried body j of beam b sits on its section (Stage::Velocity):
     the map from the body's Simbody acceleration to the acceleration of its
     S point in F's axes, A_S = Psi A_GB + kappa, and the attachment's pose

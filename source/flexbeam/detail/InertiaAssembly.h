@@ -8,6 +8,7 @@
 #include "flexbeam/detail/SecondOrderInertia.h"
 
 #include <Eigen/Core>
+#include <vector>
 
 namespace flexbeam::detail {
 
@@ -19,9 +20,19 @@ SecondOrderInertia<BandMatrix> translationalInertia(const MassMoments& mm);
 principal moments @p j = (j_x, j_y, j_z) (kg m, about the section's own
 axis and its two principal axes, parallel to F's axes at rest). The
 sections turn with the twist and, if @p withSlopes (rotary inertia in
-bending), with the slopes too (RigidAttachment.h). Exact (Gauss). */
+bending), with the slopes too (RigidAttachment.h). Only the sections at
+x > @p from count (the part of the beam beyond a cut). Exact (Gauss). */
 void addSectionRotaryInertia(SecondOrderInertia<BandMatrix>& t, const BeamMesh& mesh,
-                             const Eigen::Vector3d& j, bool withSlopes);
+                             const Eigen::Vector3d& j, bool withSlopes, double from = 0);
+
+/** The drag "inertias" of the part x >= @p from of the beam: T2 of the unit
+line density (linear drag: its momentum times -beta1 is the drag force) into
+@p unitLine if @p o.linearDrag > 0, and of the @p numStations hat densities
+of the quadratic drag's speed factor (eq. 41) into @p hats if
+@p o.quadraticDrag > 0; each left empty otherwise. */
+void assembleDragInertia(const BeamMesh& mesh, const BeamOptions& o, int numStations,
+                         double from, SecondOrderInertia<BandMatrix>& unitLine,
+                         std::vector<SecondOrderInertia<BandMatrix>>& hats);
 
 } // namespace flexbeam::detail
 #endif

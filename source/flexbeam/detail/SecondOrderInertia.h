@@ -137,6 +137,22 @@ InertiaAtState inertiaAtState(const SecondOrderInertia<Mat>& k, const Eigen::Vec
     return s;
 }
 
+/** The velocity-dependent part of the rate of T2's momentum about F's
+origin, in F, for F turning at @p omega (its translation drops out,
+Equations.cpp): b = dA/dt (omega; 0) + (dE/dt)^T qd + (omega x P_ang;
+omega x P_lin), P = A (omega; 0) + E^T qd. The wrench on the distribution is
+b + A A_eff + E^T qdd (A_eff = (alpha, a - g)). */
+inline Vector6d momentumRateTerms(const InertiaAtState& s, const Eigen::VectorXd& qd,
+                                  const Eigen::Vector3d& omega) {
+    Vector6d W0;
+    W0 << omega, Eigen::Vector3d::Zero();
+    const Vector6d P = s.A * W0 + s.E.transpose() * qd;
+    Vector6d b = spatialInertiaOf(s.rate, 0.0) * W0 + s.Edot_qd;
+    b.head<3>() += omega.cross(P.head<3>());
+    b.tail<3>() += omega.cross(P.tail<3>());
+    return b;
+}
+
 /** The momenta of T2: (dT2/dqd, dT2/dV) = (M qd + E V, A V + E^T qd). */
 template <class Mat>
 std::pair<Eigen::VectorXd, Vector6d> momentumOf(const SecondOrderInertia<Mat>& k,

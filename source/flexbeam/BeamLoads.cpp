@@ -1,0 +1,66 @@
+// Beam's load outputs: section loads, root reaction and fibre stresses of a
+// realized state (Beam.h, SectionLoads.h).
+
+#include "flexbeam/Beam.h"
+
+#include "flexbeam/SimbodyEigen.h"
+#include "flexbeam/detail/BeamSubsystemGuts.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace flexbeam {
+
+namespace {
+
+void checkStation(const char* caller, double x, double L) {
+    if (!(x >= 0 && x <= L))
+        throw std::invalid_argument(std::string("flexbeam::Beam::") + caller +
+                                    ": x must lie in [0, L] = [0, " + std::to_string(L) +
+                                    "] m, got " + std::to_string(x) + " m");
+}
+
+} // namespace
+
+SectionLoads Beam::calcSectionLoads(const SimTK::State& s, double x,
+                                    SectionLoadMethod method) const {
+    checkStation("calcSectionLoads", x, getModel().length());
+    const BeamSubsystem::Guts::LoadState l = guts_->loadState(s, index_, "calcSectionLoads");
+    return getModel().sectionLoads(x, l.x, l.xd, l.xdd, l.V, l.A, l.ports, method);
+}
+
+SimTK::SpatialVec Beam::calcRootReaction(const SimTK::State& s) const {
+    const BeamSubsystem::Guts::LoadState l = guts_->loadState(s, index_, "calcRootReaction");
+    const BeamDynamics& d = *l.dynamics;
+    Vector6d W = d.W0 + d.Lambda * l.A;
+    for (std::size_t j = 0; j < l.ports.size(); ++j)
+        W += d.ports[j].R * l.ports[j];
+    return toSpatialVec(Vector6d(l.Phi.transpose() * W));
+}
+
+double Beam::calcFibreStress(const SimTK::State& s, double x,
+                             SectionLoadMethod method) const {
+    const SectionLoads loads = calcSectionLoads(s, x, method);
+    return maxFibreStress(loads, getModel().section().stress, !getModel().isPlanar());
+}
+
+Beam::StressPeak Beam::calcMaxFibreStress(const SimTK::State& s,
+                                          SectionLoadMethod method) const {
+    const BeamSubsystem::Guts::LoadState l =
+        guts_->loadState(s, index_, "calcMaxFibreStress");
+    const BeamModel& m = getModel();
+    StressPeak peak;
+    peak.stress = -1;
+    for (double x : m.nodes()) {
+        const SectionLoads loads = m.sectionLoads(x, l.x, l.xd, l.xdd, l.V, l.A, l.ports, method);
+        const double sigma = maxFibreStress(loads, m.section().stress, !m.isPlanar());
+        if (sigma > peak.stress) {
+            peak.stress = sigma;
+            peak.station = x;
+        }
+    }
+    return peak;
+}
+
+} // namespace flexbeam

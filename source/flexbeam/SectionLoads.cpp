@@ -1,0 +1,183 @@
+// Section loads: the outboard part's load on the inboard part by force
+// summation (momentum balance of the part beyond the cut) or from the
+// deformation (SectionLoads.h, source/DESIGN.md §7).
+
+#include "flexbeam/BeamModel.h"
+
+#include "flexbeam/detail/Damping.h"
+#include "flexbeam/detail/InertiaAssembly.h"
+#include "flexbeam/detail/Quadrature.h"
+#include "flexbeam/detail/RigidAttachment.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace flexbeam {
+
+double maxFibreStress(const SectionLoads& loads, const StressSection& section,
+                      bool outOfPlane) {
+    auto need = [](double v, const char* name, const char* unit, const char* why) {
+        if (std::isnan(v))
+            throw std::invalid_argument(
+                std::string("flexbeam: BeamSection.stress.") + name +
+                " is needed for fibre stresses (" + why + ") but is not given (NaN); set it to the " +
+                unit + " value of the section");
+        if (!std::isfinite(v) || !(v > 0))
+            detail::rejectInput(std::string("BeamSection.stress.") + name, v, unit,
+                                "be positive and finite");
+    };
+    need(section.area, "area", "m^2", "N / A");
+    need(section.sectionModulusZ, "sectionModulusZ", "m^3", "M_z / W_z");
+    double sigma = std::abs(loads.N) / section.area +
+                   std::abs(loads.Mz) / section.sectionModulusZ;
+    if (outOfPlane || loads.My != 0) {
+        need(section.sectionModulusY, "sectionModulusY", "m^3",
+             "M_y / W_y of a beam bending out of its plane");
+        sigma += std::abs(loads.My) / section.sectionModulusY;
+    }
+    return sigma;
+}
+
+namespace {
+
+void checkStation(const char* function, double station, double L) {
+    if (!(station >= 0 && station <= L))
+        throw std::invalid_argument(std::string("flexbeam::BeamModel::") + function +
+                                    ": station must lie in [0, L] = [0, " +
+                                    std::to_string(L) + "] m, got " +
+                                    std::to_string(station) + " m");
+}
+
+void checkSize(const char* function, const char* what, long got, long want) {
+    if (got != want)
+        throw std::invalid_argument(std::string("flexbeam::BeamModel::") + function +
+                                    ": " + what + " has " + std::to_string(got) +
+                                    " entries, the model needs " + std::to_string(want));
+}
+
+} // namespace
+
+detail::SecondOrderInertia<BandMatrix> BeamModel::inertiaBeyond(double from) const {
+    // The same parts as the whole beam's T2 (constructor), restricted to
+    // [from, L]: the line density, the tip mass, the sections' rotation, the
+    // tip body and the attached bodies at stations >= from.
+    const double rho = section_.massPerLength;
+    std::vector<PointMass> tip;
+    if (options_.tipMass > 0 && tipX_ >= from)
+        tip.push_back({options_.tipMass, tipX_});
+    detail::SecondOrderInertia<BandMatrix> t = detail::translationalInertia(assembleMoments(
+        mesh_, options_.model, [rho, from](double s) { return s >= from ? rho : 0.0; },
+        tip, {from}));
+    detail::addSectionRotaryInertia(
+        t, mesh_,
+        Eigen::Vector3d(section_.polarInertiaPerLength, section_.rotaryInertiaY,
+                        section_.rotaryInertiaZ),
+        options_.bendingRotaryInertia, from);
+    const int kd = mesh_.halfBandwidth();
+    const AttachedBody tipJ = tipBody();
+    if (tipX_ >= from && tipJ.inertia.cwiseAbs().maxCoeff() > 0)
+        detail::foldAttachment(t, detail::attachmentCoefficients(tipJ),
+                               detail::sectionRows(mesh_, tipX_), BandMatrix(), kd);
+    for (const auto& a : fe_.bodies)
+        if (a.k.station >= from)
+            detail::foldAttachment(t, a.k, a.S, a.Ds, kd);
+    return t;
+}
+
+Vector6d BeamModel::outboardLoad(double station, const Eigen::VectorXd& x,
+                                 const Eigen::VectorXd& xd, const Eigen::VectorXd& xdd,
+                                 const FrameMotion& V, const Vector6d& A,
+                                 const std::vector<Vector6d>& portWrenches) const {
+    checkStation("outboardLoad", station, length());
+    checkSize("outboardLoad", "x", x.size(), numCoordinates());
+    checkSize("outboardLoad", "xd", xd.size(), numCoordinates());
+    checkSize("outboardLoad", "xdd", xdd.size(), numCoordinates());
+    if (!portWrenches.empty())
+        checkSize("outboardLoad", "portWrenches", long(portWrenches.size()),
+                  numAttachedBodies());
+    const Eigen::VectorXd q = toFE(x), qd = toFE(xd), qdd = toFE(xdd);
+
+    // Momentum balance of the part beyond the cut: the load it exerts on the
+    // rest is what acts on it from outside minus the rate of its momentum,
+    // dP/dt = b + A_seg A + E_seg^T qdd (gravity is in A = (alpha, a - g)).
+    const detail::SecondOrderInertia<BandMatrix> seg = inertiaBeyond(station);
+    const detail::InertiaAtState s = detail::inertiaAtState(seg, q, qd);
+    Vector6d W = -detail::momentumRateTerms(s, qd, V.omega) - s.A * A -
+                 s.E.transpose() * qdd;
+    if (options_.linearDrag > 0 || options_.quadraticDrag > 0) {
+        detail::FeOperators drag;
+        detail::assembleDragInertia(mesh_, options_, kDragStations, station, drag.unitLine,
+                                    drag.dragStations);
+        W += detail::dragForces(drag, options_, q, qd, V).onHub;
+    }
+    for (int j = 0; j < numAttachedBodies() && !portWrenches.empty(); ++j) {
+        const auto& body = fe_.bodies[j];
+        if (body.k.station < station)
+            continue;
+        const detail::SectionPort port =
+            detail::sectionPort(body, detail::sectionState(body, q, qd), V);
+        W += port.T.transpose() * portWrenches[j];
+    }
+    return W;
+}
+
+SectionLoads BeamModel::elasticSectionLoads(const Eigen::VectorXd& q,
+                                            double station) const {
+    checkStation("elasticSectionLoads", station, length());
+    checkSize("elasticSectionLoads", "q", q.size(), numDofs());
+    const ElementShape sh = mesh_.shapeAt(station);
+    const int e = mesh_.elementOf(station);
+    const double h = mesh_.nodes()[e + 1] - mesh_.nodes()[e];
+    // Third derivatives of the Hermite cubics (w_a, psi_a, w_b, psi_b) of
+    // the element: constant.
+    const double d3[4] = {12 / (h * h * h), 6 / (h * h), -12 / (h * h * h), 6 / (h * h)};
+    const double EIz = section_.bendingStiffness;
+    const double EIy = std::isnan(section_.outOfPlaneBendingStiffness)
+                           ? EIz
+                           : section_.outOfPlaneBendingStiffness;
+    SectionLoads l;
+    l.N = section_.axialStiffness * detail::dotRow(sh.idx1, sh.dn1, q);
+    l.Mz = EIz * detail::dotRow(sh.idx2, sh.ddn2, q);
+    l.My = -EIy * detail::dotRow(sh.idx3, sh.ddn2, q);
+    l.Vy = -EIz * detail::dotRow(sh.idx2, d3, q);
+    l.Vz = -EIy * detail::dotRow(sh.idx3, d3, q);
+    l.T = section_.torsionalStiffness * detail::dotRow(sh.idx4, sh.dn1, q);
+    return l;
+}
+
+SectionLoads BeamModel::sectionLoads(double station, const Eigen::VectorXd& x,
+                                     const Eigen::VectorXd& xd, const Eigen::VectorXd& xdd,
+                                     const FrameMotion& V, const Vector6d& A,
+                                     const std::vector<Vector6d>& portWrenches,
+                                     SectionLoadMethod method) const {
+    checkStation("sectionLoads", station, length());
+    checkSize("sectionLoads", "x", x.size(), numCoordinates());
+    const Eigen::VectorXd q = toFE(x);
+    const bool summation = method == SectionLoadMethod::ForceSummation;
+    SectionLoads l;
+    if (!summation)
+        l = elasticSectionLoads(q, station);
+    if (summation || !mesh_.hasAxialDofs()) {
+        // The load about F's origin moved to the deformed centroid and
+        // turned into the section frame.
+        const Vector6d W = outboardLoad(station, x, xd, xdd, V, A, portWrenches);
+        const Eigen::Vector3d u = displacement(q, station);
+        const Eigen::Vector3d p(station + u[0], u[1], u[2]);
+        const Eigen::Matrix3d R = sectionRotation(q, station);
+        const Eigen::Vector3d F = R.transpose() * W.tail<3>();
+        const Eigen::Vector3d M =
+            R.transpose() * (W.head<3>() - p.cross(Eigen::Vector3d(W.tail<3>())));
+        l.N = F.x();
+        if (summation) {
+            l.Vy = F.y();
+            l.Vz = F.z();
+            l.T = M.x();
+            l.My = M.y();
+            l.Mz = M.z();
+        }
+    }
+    return l;
+}
+
+} // namespace flexbeam
