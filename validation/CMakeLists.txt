@@ -18,3 +18,8 @@ target_link_libraries(links_validation PRIVATE flexbeam::flexbeam Threads::Threa
 add_executable(beam3d_validation beam3d_validation.cpp)
 target_include_directories(beam3d_validation PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_link_libraries(beam3d_validation PRIVATE flexbeam::flexbeam Threads::Threads)
+
+# Loads along the beam: root moment and hub reaction of Examples 4.1 and 4.2,
+# mesh convergence of both methods, cost beside a right-hand side.
+add_executable(loads_validation loads_validation.cpp)
+target_link_libraries(loads_validation PRIVATE flexbeam::flexbeam Threads::Threads)

@@ -195,6 +195,9 @@ struct HubBeamRun {
     bool recordEnergy = false;
     /** Give up (reported as a failure) after this much wall time, s. */
     double maxWallSeconds = std::numeric_limits<double>::infinity();
+    /** Called at every recorded output (flexbeam beam only) with the state
+    realized to Stage::Acceleration, the beam and the hub. */
+    std::function<void(const SimTK::State&, const Beam&, const SimTK::MobilizedBody&)> observe;
 };
 
 inline std::unique_ptr<SimTK::Integrator> makeIntegrator(const std::string& name,
@@ -333,6 +336,10 @@ inline RunResult simulate(const std::string& key, const HubBeamRun& r) {
         out.series.t.push_back(st.getTime());
         out.series.tip.push_back(tipDeflection(st));
         out.series.rate.push_back(hub.getRate(st));
+        if (r.observe && beam) {
+            system.realize(st, SimTK::Stage::Acceleration);
+            r.observe(st, *beam, hub);
+        }
         if (r.recordEnergy) {
             system.realize(st, SimTK::Stage::Dynamics);
             out.series.energy.push_back(system.calcKineticEnergy(st) +

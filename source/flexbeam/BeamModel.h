@@ -197,7 +197,7 @@ public:
     exerts on the rest, as a spatial force (moment about F's origin; force)
     in F: its gravity, drag and port wrenches minus the rate of its momentum,
     from its second-order kinetic energy (SectionLoads.h, source/DESIGN.md
-    §7). @p xdd are the accelerations, @p A the effective acceleration
+    §8). @p xdd are the accelerations, @p A the effective acceleration
     (alpha, a - g) of F, in F, @p portWrenches the wrenches on the beam at the
     attached bodies' sections (BeamDynamics; empty: none). At station 0 it
     is the beam's whole load on its hub, W of BeamDynamics. Allocates and

@@ -1,6 +1,6 @@
 // Section loads: the outboard part's load on the inboard part by force
 // summation (momentum balance of the part beyond the cut) or from the
-// deformation (SectionLoads.h, source/DESIGN.md §7).
+// deformation (SectionLoads.h, source/DESIGN.md §8).
 
 #include "flexbeam/BeamModel.h"
 
