@@ -27,6 +27,7 @@ flexbeam_test(test_beam3d)
 flexbeam_test(test_beam3d_simbody)
 flexbeam_test(test_section_loads)
 flexbeam_test(test_section_loads_simbody)
+flexbeam_test(test_threads)
 
 # The exported CMake package works for a downstream Release build.
 add_test(NAME InstalledPackage.ConsumerBuildsAndRunsInRelease

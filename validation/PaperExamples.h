@@ -3,16 +3,22 @@
 // The paper's two examples as Simbody models, the simulation driver and the
 // signal analysis shared by paper_validation and performance. Public API only.
 
+#include "RigidFiniteElements.h"
 #include "flexbeam/flexbeam.h"
 
 #include <Simbody.h>
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <complex>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -189,6 +195,11 @@ struct HubBeamRun {
     without flexbeam: this many rigid segments joined by pins with rotational
     springs EI/l, lumped masses, tip mass on the last one. */
     int chainSegments = 0;
+    /** With chainSegments: Wittbrodt's rigid-finite-element chain
+    (RigidFiniteElements.h: springs EI/l at the segment centres, half pieces
+    at both ends, second order in 1/m) instead of the first-order chain with
+    a hinge at the start of every segment. */
+    bool rfeChain = false;
     /** Finite: the hub is driven at this constant rate (Motion::Steady). */
     double prescribedRate = std::nan("");
     /** Record the total energy (rigid + beam kinetic, potential). */
@@ -215,21 +226,25 @@ inline std::unique_ptr<SimTK::Integrator> makeIntegrator(const std::string& name
 
 // The rigid-segment chain's damping: linear drag -beta1 l v on each segment's
 // centre and mass-proportional damping -b1 m v_rel relative to the hub frame,
-// the lumped counterparts of the beam's beta1 and b1.
+// the lumped counterparts of the beam's beta1 and b1 (segment i of length
+// lengths[i] starts at its body origin and runs along its x).
 class ChainDamping : public SimTK::Force::Custom::Implementation {
 public:
     ChainDamping(const SimTK::MobilizedBody& hub, std::vector<SimTK::MobilizedBody> segments,
-                 double l, double rho, double b1, double beta1)
-        : hub_(hub), segments_(std::move(segments)), l_(l), rho_(rho), b1_(b1), beta1_(beta1) {}
+                 std::vector<double> lengths, double rho, double b1, double beta1)
+        : hub_(hub), segments_(std::move(segments)), lengths_(std::move(lengths)), rho_(rho),
+          b1_(b1), beta1_(beta1) {}
     void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                    SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {
-        for (const auto& seg : segments_) {
-            const SimTK::Vec3 c(l_ / 2, 0, 0);
+        for (std::size_t i = 0; i < segments_.size(); ++i) {
+            const SimTK::MobilizedBody& seg = segments_[i];
+            const double l = lengths_[i];
+            const SimTK::Vec3 c(l / 2, 0, 0);
             const SimTK::Vec3 p = seg.findStationLocationInGround(s, c);
             const SimTK::Vec3 v = seg.findStationVelocityInGround(s, c);
             const SimTK::Vec3 vHub =
                 hub_.findStationVelocityInGround(s, hub_.findStationAtGroundPoint(s, p));
-            seg.applyForceToBodyPoint(s, c, -beta1_ * l_ * v - b1_ * rho_ * l_ * (v - vHub),
+            seg.applyForceToBodyPoint(s, c, -beta1_ * l * v - b1_ * rho_ * l * (v - vHub),
                                       bodyForces);
         }
     }
@@ -238,7 +253,8 @@ public:
 private:
     SimTK::MobilizedBody hub_;
     std::vector<SimTK::MobilizedBody> segments_;
-    double l_, rho_, b1_, beta1_;
+    std::vector<double> lengths_;
+    double rho_, b1_, beta1_;
 };
 
 inline RunResult simulate(const std::string& key, const HubBeamRun& r) {
@@ -258,8 +274,36 @@ inline RunResult simulate(const std::string& key, const HubBeamRun& r) {
 
     std::unique_ptr<Beam> beam;
     std::vector<SimTK::MobilizedBody::Pin> chain;
+    double tipOffset = 0;            // the tip on the last chain body, along its x
+    std::vector<double> springAt;    // chain: station of each spring along the beam
     const double L = r.options.length, rho = r.section.massPerLength;
-    if (r.chainSegments == 0) {
+    if (r.chainSegments > 0 && r.rfeChain) {
+        const int m = r.chainSegments;
+        const double l = L / m;
+        SimTK::MobilizedBody parent = hub;
+        RigidFiniteElementChain c = addRigidFiniteElementChain(
+            forces, parent, SimTK::Transform(SimTK::Vec3(r.rA, 0, 0)), rho,
+            r.section.bendingStiffness, L, m);
+        chain = c.pieces;
+        tipOffset = c.tipOffset;
+        for (int i = 0; i < m; ++i) springAt.push_back((i + 0.5) * l);
+        if (r.options.tipMass > 0)
+            SimTK::MobilizedBody::Weld(c.tipPiece(), SimTK::Transform(SimTK::Vec3(tipOffset, 0, 0)),
+                                       SimTK::Body::Rigid(SimTK::MassProperties(
+                                           r.options.tipMass, SimTK::Vec3(0), SimTK::Inertia(0))),
+                                       SimTK::Transform());
+        if (r.options.rayleighMass > 0 || r.options.linearDrag > 0) {
+            std::vector<SimTK::MobilizedBody> segs{c.root};
+            std::vector<double> lengths{l / 2};
+            for (int i = 0; i < m; ++i) {
+                segs.push_back(chain[i]);
+                lengths.push_back(i < m - 1 ? l : l / 2);
+            }
+            SimTK::Force::Custom(forces, new ChainDamping(hub, segs, lengths, rho,
+                                                          r.options.rayleighMass,
+                                                          r.options.linearDrag));
+        }
+    } else if (r.chainSegments == 0) {
         // The beam is clamped at radius r_A: frame F = hub frame shifted by r_A.
         beam = std::make_unique<Beam>(beams, hub, SimTK::Transform(SimTK::Vec3(r.rA, 0, 0)),
                                       r.section, r.options);
@@ -283,17 +327,21 @@ inline RunResult simulate(const std::string& key, const HubBeamRun& r) {
             SimTK::Force::MobilityLinearSpring(forces, seg, 0, r.section.bendingStiffness / l, 0);
             chain.push_back(seg);
             segs.push_back(seg);
+            springAt.push_back(i * l);
             parent = seg;
         }
+        tipOffset = l;
         if (r.options.rayleighMass > 0 || r.options.linearDrag > 0)
-            SimTK::Force::Custom(forces, new ChainDamping(hub, segs, l, rho, r.options.rayleighMass,
-                                                          r.options.linearDrag));
+            SimTK::Force::Custom(forces,
+                                 new ChainDamping(hub, segs, std::vector<double>(segs.size(), l),
+                                                  rho, r.options.rayleighMass,
+                                                  r.options.linearDrag));
     }
     // Tip deflection in F (the hub frame shifted by r_A).
     auto tipDeflection = [&](const SimTK::State& st) {
         if (beam) return beam->getTipDeflection(st);
         const SimTK::Vec3 pG =
-            chain.back().findStationLocationInGround(st, SimTK::Vec3(L / r.chainSegments, 0, 0));
+            chain.back().findStationLocationInGround(st, SimTK::Vec3(tipOffset, 0, 0));
         return hub.findStationAtGroundPoint(st, pG)[1];
     };
 
@@ -306,12 +354,13 @@ inline RunResult simulate(const std::string& key, const HubBeamRun& r) {
         beam->setQ(s, q);
     }
     if (r.tip0 != 0 && !beam) {
-        // The chain's static tip-load shape: joint i bends by P (L - x_i) / k;
-        // P found by secant iteration so that the tip deflection is tip0.
+        // The chain's static tip-load shape: the spring at x_i bends by
+        // P (L - x_i) / k; P found by secant iteration so that the tip
+        // deflection is tip0.
         const int N = r.chainSegments;
         const double l = L / N, k = r.section.bendingStiffness / l;
         auto shape = [&](double P) {
-            for (int i = 0; i < N; ++i) chain[i].setAngle(s, P * (L - i * l) / k);
+            for (int i = 0; i < N; ++i) chain[i].setAngle(s, P * (L - springAt[i]) / k);
             system.realize(s, SimTK::Stage::Position);
             return tipDeflection(s);
         };
@@ -407,6 +456,157 @@ inline RunResult simulate(const std::string& key, const HubBeamRun& r) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     return out;
 }
+
+//------------------------------------------------------------------------------
+// Running many simulations: threads and a result cache
+//------------------------------------------------------------------------------
+
+// Runs work(i) for every i in [0, count) on `threads` worker threads, in
+// index order of start (put the longest first so that the workers finish
+// together), and calls done(i) under a lock as each finishes. Each
+// simulation builds its own Simbody System: independent systems in parallel
+// threads give the same results as one after the other, bit for bit
+// (tests/test_threads.cpp).
+inline void runParallel(std::size_t count, unsigned threads,
+                        const std::function<void(std::size_t)>& work,
+                        const std::function<void(std::size_t)>& done) {
+    std::mutex mutex;
+    std::atomic<std::size_t> next{0};
+    auto worker = [&]() {
+        for (std::size_t i; (i = next++) < count;) {
+            work(i);
+            std::lock_guard<std::mutex> lock(mutex);
+            done(i);
+        }
+    };
+    std::vector<std::thread> pool;
+    for (unsigned t = 0; t < std::max(1u, threads); ++t) pool.emplace_back(worker);
+    for (auto& t : pool) t.join();
+}
+
+// "k/N done, elapsed, about X s left" for progress lines: the time left is
+// extrapolated from the estimated cost of what is done and what remains.
+inline std::string progressNote(double doneCost, double totalCost, double elapsed) {
+    std::ostringstream os;
+    os.setf(std::ios::fixed);
+    os.precision(0);
+    os << elapsed << " s elapsed";
+    if (doneCost > 0 && totalCost > doneCost)
+        os << ", about " << elapsed * (totalCost - doneCost) / doneCost << " s left";
+    return os.str();
+}
+
+// A digest of this program's own executable: results cached by one build are
+// never reused by another (a changed library or driver is a new key).
+inline std::uint64_t executableDigest() {
+    static const std::uint64_t digest = [] {
+        std::ifstream f("/proc/self/exe", std::ios::binary);
+        std::uint64_t h = 1469598103934665603ull;
+        char buf[1 << 16];
+        while (f) {
+            f.read(buf, sizeof buf);
+            for (std::streamsize i = 0; i < f.gcount(); ++i) {
+                h ^= static_cast<unsigned char>(buf[i]);
+                h *= 1099511628211ull;
+            }
+        }
+        return h;
+    }();
+    return digest;
+}
+
+// Results of simulate() cached in a directory (in the build folder), keyed by
+// the run's key, its inputs and the executable's digest. Wall times in a
+// cached result are those of the run that computed it.
+class RunCache {
+public:
+    explicit RunCache(std::filesystem::path dir) : dir_(std::move(dir)) {
+        std::filesystem::create_directories(dir_);
+    }
+    // The simulation, from the cache if it holds it; `cached` tells which.
+    RunResult simulate(const std::string& key, const HubBeamRun& r, bool* cached = nullptr) const {
+        const std::string id = identity(key, r);
+        const std::filesystem::path file = dir_ / (hex(fnv(id)) + ".run");
+        RunResult out;
+        if (load(file, id, out)) {
+            if (cached) *cached = true;
+            return out;
+        }
+        out = validation::simulate(key, r);
+        if (cached) *cached = false;
+        if (!out.failed) store(file, id, out);
+        return out;
+    }
+
+private:
+    std::filesystem::path dir_;
+    static std::uint64_t fnv(const std::string& s) {
+        std::uint64_t h = 1469598103934665603ull;
+        for (unsigned char c : s) {
+            h ^= c;
+            h *= 1099511628211ull;
+        }
+        return h;
+    }
+    static std::string hex(std::uint64_t v) {
+        std::ostringstream os;
+        os << std::hex << v;
+        return os.str();
+    }
+    static std::string identity(const std::string& key, const HubBeamRun& r) {
+        const BeamOptions& o = r.options;
+        std::ostringstream os;
+        os.precision(17);
+        os << "exe " << executableDigest() << " key " << key << " run " << r.hubInertia << " "
+           << r.rA << " " << r.rate0 << " " << r.tip0 << " " << r.duration << " " << r.dtOut
+           << " " << r.accuracy << " " << r.integrator << " " << r.chainSegments << " " << r.rfeChain << " "
+           << r.prescribedRate << " " << r.recordEnergy << " beam " << o.length << " "
+           << o.numElements << " " << int(o.model) << " " << o.tipMass << " " << o.axialDofs
+           << " " << o.rayleighMass << " " << o.rayleighStiffness << " " << o.linearDrag << " "
+           << o.quadraticDrag << " " << o.modal.enabled << " " << o.modal.numModes << " "
+           << o.modal.spinRate << " section " << r.section.massPerLength << " "
+           << r.section.bendingStiffness << " " << r.section.axialStiffness;
+        return os.str();
+    }
+    static bool load(const std::filesystem::path& file, const std::string& id, RunResult& out) {
+        std::ifstream f(file);
+        std::string line;
+        if (!f || !std::getline(f, line) || line != id) return false;
+        std::size_t n = 0;
+        if (!(f >> out.key >> out.diverged >> out.failed >> out.wallSeconds >> out.steps >> n))
+            return false;
+        std::getline(f, line);
+        std::getline(f, out.message);
+        Series& s = out.series;
+        for (std::vector<double>* v : {&s.t, &s.tip, &s.rate, &s.energy}) {
+            std::size_t m = 0;
+            if (!(f >> m)) return false;
+            v->resize(m);
+            for (double& x : *v)
+                if (!(f >> x)) return false;
+        }
+        return true;
+    }
+    static void store(const std::filesystem::path& file, const std::string& id,
+                      const RunResult& r) {
+        const std::filesystem::path tmp = file.string() + ".tmp" +
+            std::to_string(std::hash<std::thread::id>()(std::this_thread::get_id()));
+        {
+            std::ofstream f(tmp);
+            f.precision(17);
+            f << id << "\n" << r.key << " " << r.diverged << " " << r.failed << " "
+              << r.wallSeconds << " " << r.steps << " " << r.series.t.size() << "\n"
+              << r.message << "\n";
+            for (const std::vector<double>* v :
+                 {&r.series.t, &r.series.tip, &r.series.rate, &r.series.energy}) {
+                f << v->size();
+                for (double x : *v) f << " " << x;
+                f << "\n";
+            }
+        }
+        std::filesystem::rename(tmp, file);
+    }
+};
 
 // Example 4.1: L = 0.5 m, rho = 0.0858 kg/m, EI = 5.50 N m^2,
 // J_H = 7.845e-4 kg m^2, r_A = 0.05 m; torque pulse tau_P = 1 N m on

@@ -155,6 +155,8 @@ int main(int argc, char** argv) {
             a.key = "ex1_n" + std::to_string(n);
             a.n = n;
             a.run = validation::example1(0.015, DeformationModel::CCM, n);
+            if (!cl.full)
+                a.run.duration = 0.5; // the pulse ends at 0.15 s
             runs.push_back(a);
             LoadRun b;
             b.key = "ex2_n" + std::to_string(n);

@@ -153,11 +153,15 @@ def main():
     plt.close()
 
     colors = {"mesh": "C0", "accuracy": "C1", "integrator": "C2", "axial": "C3",
-              "modal": "C4", "chain": "C5"}
+              "modal": "C4", "chain": "C5", "rfe": "C6"}
+    labels = {"chain": "first-order rigid chain (hinge at each segment start; no flexbeam)",
+              "rfe": "rigid-finite-element chain (Wittbrodt; no flexbeam)"}
 
     def family(v):
         if v.startswith("chain"):
             return "chain"
+        if v.startswith("rfe"):
+            return "rfe"
         if v.startswith("modal"):
             return "modal"
         if "axial" in v:
@@ -176,7 +180,7 @@ def main():
             sel = [r for r in pts if family(r["variant"]) == fam]
             if sel:
                 plt.loglog([r["wall_s"] for r in sel], [r["rms_error_m"] for r in sel], "o",
-                           color=colors[fam], label=fam if fam != "chain" else "rigid-segment chain (no flexbeam)")
+                           color=colors[fam], label=labels.get(fam, fam))
                 for r in sel:
                     plt.annotate(r["variant"], (r["wall_s"], r["rms_error_m"]), fontsize=6,
                                  textcoords="offset points", xytext=(3, 3))
@@ -287,6 +291,7 @@ def main():
              f"of each segment) is only first-order accurate in 1/N: its static compliance is "
              f"(1 + 3/(2N) + ...) PL^3/3EI, so its frequencies, and over many cycles its phase, "
              f"converge slowly; nothing was tuned to make it better or worse.\n")
+    speedups = {}
     for case in ("example4.2_ccm_damped", "example4.1_mt0.015"):
         refkey = "reference_ex2" if case.startswith("example4.2") else "reference_ex1"
         amp = ref[refkey]["max_abs_tip_m"]
@@ -311,20 +316,30 @@ def main():
             else:
                 L.append(f"- For {100 * tol:g} %: no run of this sweep reaches it.")
         fl = [r for r in sel if r["model"] == "flexbeam" and r["rms_error_m"] is not None]
-        ch = [r for r in sel if r["model"] == "rigid_chain" and r["rms_error_m"] is not None]
-        if fl and ch:
-            best_ch = min(ch, key=lambda r: r["rms_error_m"])
-            better = [r for r in fl if r["rms_error_m"] <= best_ch["rms_error_m"]]
-            if better:
-                fastest = min(better, key=lambda r: r["wall_s"])
-                L.append(f"- Rigid chain: its most accurate run ({best_ch['variant']}, "
-                         f"{best_ch['rms_error_m']:.2e} m) took {best_ch['wall_s']:.2f} s; flexbeam "
-                         f"reaches that error with {fastest['variant']} in {fastest['wall_s']:.2f} s "
-                         f"({best_ch['wall_s'] / fastest['wall_s']:.1f}x faster).")
-            else:
-                L.append(f"- Rigid chain: its most accurate run ({best_ch['variant']}, "
-                         f"{best_ch['rms_error_m']:.2e} m) is more accurate than every flexbeam run of "
-                         f"this sweep.")
+        for chain_model, chain_name in (("rfe_chain", "Rigid-finite-element chain (Wittbrodt, "
+                                         "second order; the fair peer)"),
+                                        ("rigid_chain", "First-order rigid chain")):
+            ch = [r for r in sel if r["model"] == chain_model and r["rms_error_m"] is not None]
+            if not (fl and ch):
+                continue
+            # Equal accuracy: for each chain run, the fastest flexbeam run at
+            # least as accurate.
+            pairs = []
+            for c in sorted(ch, key=lambda r: r["n"]):
+                better = [r for r in fl if r["rms_error_m"] <= c["rms_error_m"]]
+                if better:
+                    f = min(better, key=lambda r: r["wall_s"])
+                    pairs.append(f"m = {c['n']}: {c['rms_error_m']:.2e} m in {c['wall_s']:.2f} s; "
+                                 f"flexbeam {f['variant']} {f['rms_error_m']:.2e} m in "
+                                 f"{f['wall_s']:.2f} s ({c['wall_s'] / f['wall_s']:.1f}x)")
+                else:
+                    pairs.append(f"m = {c['n']}: {c['rms_error_m']:.2e} m in {c['wall_s']:.2f} s; "
+                                 f"no flexbeam run of this sweep is as accurate")
+                speedups.setdefault(case, {}).setdefault(chain_model, []).append(
+                    {"m": c["n"], "chain_error_m": c["rms_error_m"], "chain_wall_s": c["wall_s"],
+                     "flexbeam_variant": f["variant"] if better else None,
+                     "flexbeam_wall_s": f["wall_s"] if better else None})
+            L.append(f"- {chain_name} at equal accuracy: " + "; ".join(pairs) + ".")
         L.append(f"\n![frontier](figures/perf_frontier_{case.split('_')[0].replace('.', '')}.png)\n")
 
     L.append("## 3. Stability at the extremes\n")
@@ -339,7 +354,7 @@ def main():
         L.append(f"| {x:g} | {r['max_abs_tip_m']:.4g}{' (diverged)' if r['diverged'] or r['failed'] else ''} | "
                  f"{t_['max_abs_tip_m']:.4g} | {'diverged' if (t_['diverged'] or t_['failed']) else 'bounded'} |")
     L.append("")
-    L.append(f"- CCM bounded at every rate up to 20 omega_1: **{ccm_bounded}**.")
+    L.append(f"- CCM bounded at every rate up to {max(x for x, _ in ccm):g} omega_1: **{ccm_bounded}**.")
     if tlm_critical:
         L.append(f"- TLM critical rate found between {crit_lo * w1:.4f} and {crit_hi * w1:.4f} rad/s "
                  f"(midpoint {tlm_critical:.4f}); theory: the TLM stiffness K - Omega^2 M is "
@@ -382,8 +397,72 @@ def main():
         L.append(f"| {d['integrator']} | {d['accuracy']:g} | {md} | {fd} | {d['steps']} | "
                  f"{d['wall_s']:.2f} | {outcome(d)} |")
     L.append("\n![energy drift](figures/perf_energy_drift.png)\n")
+    # ------------------------------------------ 4. stiffness-proportional damping
+    sd = [r for r in runs["runs"] if r["group"] == "stiffdamp"]
+    if sd:
+        L.append("## 4. Integrator guidance: stiffness-proportional damping (b2 > 0)\n")
+        L.append("The Example 4.2 beam with b2 = 1e-3 s (mass damping off) on a free hub slewed by a "
+                 "smooth 1 s torque pulse and left spinning, 3 s, reports every 0.01 s. The high FE "
+                 "modes are overdamped (zeta_k = b2 omega_k / 2 > 1 above 2000 rad/s): real, "
+                 "strongly negative eigenvalues (about -b2 omega_max^2) that bound an explicit "
+                 "integrator's step but not an implicit one's. Error: RMS tip difference to the same "
+                 "model at RungeKuttaMerson 1e-10.\n")
+        names = sorted({r["model_name"] for r in sd}, key=lambda n: (int(n.split("_")[0][1:]), n))
+        integs = sorted({r["integrator"] for r in sd})
+        L.append("| model | integrator | accuracy | wall [s] | steps | RMS error [m] |")
+        L.append("|---|---|---|---|---|---|")
+        for name in names:
+            for integ in integs:
+                for r in sorted((r for r in sd if r["model_name"] == name and r["integrator"] == integ),
+                                key=lambda r: -float(r["accuracy"])):
+                    err = r.get("rms_error_m")
+                    L.append(f"| {name} | {integ} | {float(r['accuracy']):g} | {r['wall_s']:.2f} | "
+                             f"{r['steps']} | "
+                             + (f"{err:.2e} |" if err is not None and not r["failed"] else
+                                f"{outcome(r)} |"))
+        L.append("")
+        fig, axs = plt.subplots(1, len(names), figsize=(4.2 * len(names), 4), squeeze=False)
+        for a, name in zip(axs[0], names):
+            for integ in integs:
+                sel = sorted((r for r in sd if r["model_name"] == name and r["integrator"] == integ
+                              and r.get("rms_error_m") is not None and not r["failed"]),
+                             key=lambda r: r["wall_s"])
+                if sel:
+                    a.loglog([r["wall_s"] for r in sel], [max(r["rms_error_m"], 1e-14) for r in sel],
+                             "o-", label=integ)
+            a.set_title(name.replace("_k", ", modal k = ").replace("n", "n = ", 1), fontsize=9)
+            a.set_xlabel("wall time [s]")
+            a.grid(alpha=0.3, which="both")
+        axs[0][0].set_ylabel("RMS tip error [m]")
+        axs[0][0].legend(fontsize=7)
+        fig.suptitle("Stiffness-proportional damping b2 = 1e-3 s: work-precision")
+        fig.tight_layout()
+        fig.savefig(os.path.join(figdir, "perf_stiff_damping.png"), dpi=110)
+        plt.close(fig)
+        L.append("![stiff damping](figures/perf_stiff_damping.png)\n")
+        # Which integrator is fastest at each accuracy level, per model.
+        best = {}
+        for name in names:
+            for tol in (1e-4, 1e-6):
+                ok = [r for r in sd if r["model_name"] == name and r.get("rms_error_m") is not None
+                      and not r["failed"] and r["rms_error_m"] <= tol]
+                if ok:
+                    b = min(ok, key=lambda r: r["wall_s"])
+                    best[f"{name}_{tol:g}"] = {"integrator": b["integrator"],
+                                              "accuracy": float(b["accuracy"]), "wall_s": b["wall_s"]}
+                    L.append(f"- {name}, RMS error <= {tol:g} m: fastest **{b['integrator']}** at "
+                             f"{float(b['accuracy']):g} ({b['wall_s']:.2f} s, {b['steps']} steps).")
+        L.append("")
+        perf["stiff_damping"] = {"runs": [{k: r.get(k) for k in ("model_name", "integrator", "accuracy",
+                                                                  "wall_s", "steps", "rms_error_m",
+                                                                  "failed", "message")} for r in sd],
+                                 "fastest": best}
+
     with open(os.path.join(out, "performance.md"), "w") as f:
         f.write("\n".join(L) + "\n")
+    perf["equal_accuracy_vs_chains"] = speedups
+    with open(os.path.join(out, "performance.json"), "w") as f:
+        json.dump(perf, f, indent=1)
     print(f"performance: {os.path.join(out, 'performance.json')}, {os.path.join(out, 'performance.md')}")
 
 

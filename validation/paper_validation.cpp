@@ -76,8 +76,10 @@ int main(int argc, char** argv) {
         const bool full = cl.full;
         const unsigned threads = cl.threads;
         std::filesystem::create_directories(out / "data");
+        // The quick set keeps the headline mesh and a coarse one; --full adds
+        // n = 8 and 32 for the convergence table.
         const std::vector<int> meshes = full ? std::vector<int>{4, 8, 16, 32}
-                                             : std::vector<int>{4, 8, 16};
+                                             : std::vector<int>{4, 16};
         const int headline = 16; // mesh of the numbers set beside the paper's
         const double duration2 = 20.0;
 
@@ -129,44 +131,54 @@ int main(int argc, char** argv) {
             jobs.push_back({"ex2_tlm_damped_axial_n4", r});
         }
         // Longest first, so that the two workers finish together.
-        std::stable_sort(jobs.begin(), jobs.end(), [](const Job& a, const Job& b) {
-            auto cost = [](const Job& j) {
-                const double n = j.run.options.modal.enabled ? 1 : j.run.options.numElements;
-                const double axial = j.run.options.axialDofs ? 16 : 1; // measured, roughly
-                return axial * n * n * j.run.duration /
-                       (j.run.options.length * j.run.options.length);
-            };
-            return cost(a) > cost(b);
-        });
-
-        std::printf("flexbeam paper validation: %zu simulations on %u threads (%s set)\n",
-                    jobs.size(), threads, full ? "full" : "quick");
-        std::map<std::string, RunResult> results;
-        std::mutex mutex;
-        std::atomic<std::size_t> next{0};
-        std::atomic<int> done{0};
-        const auto wall0 = std::chrono::steady_clock::now();
-        auto worker = [&]() {
-            for (std::size_t j; (j = next++) < jobs.size();) {
-                RunResult r;
-                try {
-                    r = simulate(jobs[j].key, jobs[j].run);
-                } catch (const std::exception& e) {
-                    r.key = jobs[j].key;
-                    r.failed = true;
-                    r.message = e.what();
-                }
-                std::lock_guard<std::mutex> lock(mutex);
-                std::printf("  [%2d/%zu] %-26s %7.1f s wall, %8ld steps%s\n", ++done, jobs.size(),
-                            r.key.c_str(), r.wallSeconds, r.steps,
-                            r.diverged ? "  (diverged)" : "");
-                std::fflush(stdout);
-                results[r.key] = std::move(r);
-            }
+        auto cost = [](const Job& j) {
+            const double n = j.run.options.modal.enabled ? 1 : j.run.options.numElements;
+            const double axial = j.run.options.axialDofs ? 16 : 1; // measured, roughly
+            return axial * n * n * j.run.duration / (j.run.options.length * j.run.options.length);
         };
-        std::vector<std::thread> pool;
-        for (unsigned i = 0; i < threads; ++i) pool.emplace_back(worker);
-        for (auto& t : pool) t.join();
+        std::stable_sort(jobs.begin(), jobs.end(),
+                         [&](const Job& a, const Job& b) { return cost(a) > cost(b); });
+        double totalCost = 0, doneCost = 0;
+        for (const Job& job : jobs) totalCost += cost(job);
+
+        std::printf("flexbeam paper validation: %zu simulations on %u threads (%s set; results "
+                    "cached in %s)\n",
+                    jobs.size(), threads, full ? "full" : "quick", (out / "cache").c_str());
+        const flexbeam::validation::RunCache cache(out / "cache");
+        std::map<std::string, RunResult> results;
+        std::vector<RunResult> done(jobs.size());
+        std::vector<char> fromCache(jobs.size(), 0);
+        int finished = 0;
+        const auto wall0 = std::chrono::steady_clock::now();
+        flexbeam::validation::runParallel(
+            jobs.size(), threads,
+            [&](std::size_t j) {
+                bool hit = false;
+                try {
+                    done[j] = cache.simulate(jobs[j].key, jobs[j].run, &hit);
+                } catch (const std::exception& e) {
+                    done[j].key = jobs[j].key;
+                    done[j].failed = true;
+                    done[j].message = e.what();
+                }
+                fromCache[j] = hit;
+            },
+            [&](std::size_t j) {
+                const RunResult& r = done[j];
+                if (fromCache[j])
+                    totalCost -= cost(jobs[j]); // took no time
+                else
+                    doneCost += cost(jobs[j]);
+                const double elapsed =
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0)
+                        .count();
+                std::printf("  [%2d/%zu] %-26s %7.1f s wall, %8ld steps%s%s  (%s)\n",
+                            ++finished, jobs.size(), r.key.c_str(), r.wallSeconds, r.steps,
+                            r.diverged ? "  (diverged)" : "", fromCache[j] ? "  (cached)" : "",
+                            flexbeam::validation::progressNote(doneCost, totalCost, elapsed).c_str());
+                std::fflush(stdout);
+            });
+        for (RunResult& r : done) results[r.key] = std::move(r);
         const double wallTotal =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 

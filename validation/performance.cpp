@@ -55,7 +55,9 @@ int main(int argc, char** argv) {
         std::vector<Job> jobs;
         const int refN = full ? 64 : 16;
         const double refAccuracy = full ? 1e-10 : 1e-8;
-        const double budget = full ? 600 : 40; // wall seconds per run (not the references)
+        // Wall seconds per run (not the references): an integrator that crawls
+        // is reported as such once it has used this much.
+        const double budget = full ? 600 : 10;
 
         // ---- 2. Speed-accuracy frontier -----------------------------------
         // Example 4.2 (CCM, damped, 20 s) and Example 4.1 (m_t = 0.015 kg, 1 s).
@@ -88,13 +90,15 @@ int main(int argc, char** argv) {
                 add("n4_acc" + num(acc), r, {{"model", "flexbeam"}, {"n", "4"}});
             }
             for (const char* integ :
-                 {"RungeKutta3", "RungeKuttaFeldberg", "CPodes", "SemiExplicitEuler2", "Verlet"}) {
+                 full ? std::vector<const char*>{"RungeKutta3", "RungeKuttaFeldberg", "CPodes",
+                                                 "SemiExplicitEuler2", "Verlet"}
+                      : std::vector<const char*>{"RungeKutta3", "RungeKuttaFeldberg", "CPodes"}) {
                 HubBeamRun r = base(4);
                 r.accuracy = 1e-5;
                 r.integrator = integ;
                 add(std::string("n4_") + integ, r, {{"model", "flexbeam"}, {"n", "4"}});
             }
-            {
+            if (full) { // the stiff group measures the axial DOFs in the quick set
                 HubBeamRun r = base(4);
                 r.accuracy = 1e-6;
                 r.options.axialDofs = true;
@@ -109,12 +113,25 @@ int main(int argc, char** argv) {
                 add("modal_k" + std::to_string(k), r,
                     {{"model", "flexbeam"}, {"n", "16"}, {"k", std::to_string(k)}});
             }
-            for (int N : full ? std::vector<int>{2, 4, 8, 16, 32} : std::vector<int>{2, 4, 8, 16}) {
+            for (int N : full ? std::vector<int>{2, 4, 8, 16, 32} : std::vector<int>{2, 4, 8}) {
                 HubBeamRun r = base(4);
                 r.accuracy = 1e-6;
                 r.chainSegments = N;
                 add("chain_N" + std::to_string(N), r,
                     {{"model", "rigid_chain"}, {"n", std::to_string(N)}});
+            }
+            // The chain an expert builds: Wittbrodt's rigid finite elements
+            // (springs at the segment centres, half pieces at the ends).
+            for (int m : full ? std::vector<int>{2, 4, 8, 16, 32} : std::vector<int>{2, 4, 8, 16}) {
+                HubBeamRun r = base(4);
+                r.accuracy = 1e-6;
+                r.chainSegments = m;
+                r.rfeChain = true;
+                add("rfe_m" + std::to_string(m), r,
+                    {{"model", "rfe_chain"}, {"n", std::to_string(m)}});
+                // The peer's accurate runs are what the equal-accuracy claims
+                // rest on: they get the time they need (m = 16 takes ~20 s).
+                jobs.back().run.maxWallSeconds = full ? 600 : 40;
             }
         }
 
@@ -124,7 +141,7 @@ int main(int argc, char** argv) {
                               .naturalFrequencies()[0];
         for (DeformationModel m : {DeformationModel::CCM, DeformationModel::TLM})
             for (double ratio : full ? std::vector<double>{0.5, 0.9, 0.98, 1.02, 1.1, 2, 5, 10, 20}
-                                     : std::vector<double>{0.5, 0.98, 1.02, 2, 5, 20}) {
+                                     : std::vector<double>{0.5, 0.98, 1.02, 5}) {
                 HubBeamRun r = example2(false, m, 4, 10 * 2 * M_PI / w1);
                 r.prescribedRate = ratio * w1;
                 r.tip0 = 0.01;
@@ -138,7 +155,7 @@ int main(int argc, char** argv) {
 
         // ---- 3b. Stiff extreme: axial DOFs with EA/EI up to 1e8 m^-2 -----
         for (double ratio : full ? std::vector<double>{1e2, 1e4, 1e6, 1e8}
-                                 : std::vector<double>{1e2, 1e6, 1e8})
+                                 : std::vector<double>{1e2, 1e8})
             for (const char* integ : {"RungeKuttaMerson", "CPodes"}) {
                 HubBeamRun r = example2(false, DeformationModel::CCM, 4, 0.5);
                 r.options.axialDofs = true;
@@ -193,12 +210,71 @@ int main(int argc, char** argv) {
             jobs.push_back({"slender", "graded_n" + std::to_string(n) + "_modal_k5", r, t});
         }
 
+        // ---- 3e. Stiffness-proportional damping: stiff, real eigenvalues ----
+        // The Example 4.2 beam with b2 = 1e-3 s on a free hub slewed by a smooth
+        // torque pulse (0.5 N m peak, 1 s) and left to spin: the high FE modes
+        // are overdamped (zeta_k = b2 omega_k / 2 > 1 above 2000 rad/s), with
+        // eigenvalues near -1 / (b2) ... -b2 omega_max^2: stiff for explicit
+        // integrators, not for an implicit one. Errors against the same model
+        // (mesh or modes) at RKM 1e-10 (cached).
+        {
+            auto slew = [&](int n, int modes) {
+                HubBeamRun r = example2(false, DeformationModel::CCM, n, 3.0);
+                r.rate0 = 0;
+                r.tip0 = 0;
+                r.options.rayleighStiffness = 1e-3;
+                r.options.modal.enabled = modes > 0;
+                r.options.modal.numModes = modes;
+                r.torque = [](double t) {
+                    return t < 1.0 ? 0.25 * (1 - std::cos(2 * M_PI * t)) : 0.0;
+                };
+                r.breakTimes = {1.0};
+                r.dtOut = 0.01;
+                return r;
+            };
+            struct Model {
+                int n, modes;
+            };
+            const std::vector<Model> models =
+                full ? std::vector<Model>{{4, 0}, {8, 0}, {16, 0}, {32, 0}, {16, 3}, {16, 8}}
+                     : std::vector<Model>{{4, 0}, {16, 0}, {16, 3}};
+            const std::vector<double> accuracies =
+                full ? std::vector<double>{1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8}
+                     : std::vector<double>{1e-3, 1e-5, 1e-7};
+            const std::vector<const char*> integrators =
+                full ? std::vector<const char*>{"RungeKuttaMerson", "RungeKutta3",
+                                                "RungeKuttaFeldberg", "CPodes",
+                                                "SemiExplicitEuler2", "Verlet"}
+                     : std::vector<const char*>{"RungeKuttaMerson", "CPodes"};
+            for (const Model& m : models) {
+                const std::string name =
+                    m.modes ? "n" + std::to_string(m.n) + "_k" + std::to_string(m.modes)
+                            : "n" + std::to_string(m.n);
+                std::map<std::string, std::string> tags = {
+                    {"n", std::to_string(m.n)}, {"k", std::to_string(m.modes)}, {"b2", "0.001"}};
+                HubBeamRun ref = slew(m.n, m.modes);
+                ref.accuracy = 1e-10;
+                jobs.push_back({"reference_stiffdamp_" + name, "ref", ref, tags});
+                for (const char* integ : integrators)
+                    for (double acc : accuracies) {
+                        HubBeamRun r = slew(m.n, m.modes);
+                        r.integrator = integ;
+                        r.accuracy = acc;
+                        auto t = tags;
+                        t["integrator"] = integ;
+                        t["accuracy"] = num(acc);
+                        t["model_name"] = name;
+                        jobs.push_back({"stiffdamp", name + "_" + integ + "_" + num(acc), r, t});
+                    }
+            }
+        }
+
         // ---- 3d. Long runs: energy drift, undamped free hub -----------------
         const int periods = full ? 1000 : 100;
         for (const char* integ : {"RungeKuttaMerson", "RungeKutta3", "RungeKuttaFeldberg", "CPodes",
                                   "SemiExplicitEuler2", "Verlet"})
             for (double acc : full ? std::vector<double>{1e-3, 1e-5, 1e-7, 1e-9}
-                                   : std::vector<double>{1e-3, 1e-6}) {
+                                   : std::vector<double>{1e-6}) {
                 // CCM undamped Example 4.2 beam, reduced to 3 modes so that
                 // long runs are affordable; ~1 Hz: 1 s per period.
                 HubBeamRun r = example2(false, DeformationModel::CCM, 16, periods * 1.0);
@@ -214,42 +290,67 @@ int main(int argc, char** argv) {
             }
 
         for (Job& j : jobs)
-            if (j.group.rfind("reference_", 0) != 0)
+            if (j.group.rfind("reference_", 0) != 0 && j.key.rfind("rfe_", 0) != 0)
                 j.run.maxWallSeconds = std::min(j.run.maxWallSeconds, budget);
         // Longest first (the references), so that the workers finish together.
         std::stable_partition(jobs.begin(), jobs.end(), [](const Job& j) {
             return j.group.rfind("reference_", 0) == 0;
         });
+        // Then the runs allowed the most time.
+        std::stable_sort(jobs.begin(), jobs.end(), [](const Job& a, const Job& b) {
+            return a.run.maxWallSeconds > b.run.maxWallSeconds;
+        });
 
         // ---- run everything on the worker threads ----------------------------
+        // The references are cached (keyed by their inputs and this build);
+        // every measured run is run afresh.
         std::printf("flexbeam performance study: %zu simulations on %u threads (%s set)\n",
                     jobs.size(), threads, full ? "full" : "quick");
+        const flexbeam::validation::RunCache cache(out / "cache");
         std::vector<RunResult> results(jobs.size());
-        std::atomic<std::size_t> next{0};
-        std::atomic<int> done{0};
-        std::mutex mutex;
-        auto worker = [&]() {
-            for (std::size_t j; (j = next++) < jobs.size();) {
+        std::vector<char> fromCache(jobs.size(), 0);
+        // Expected cost of a job, for the time-left estimate: its wall budget
+        // (or the references' typical share).
+        auto cost = [&](std::size_t j) {
+            return jobs[j].group.rfind("reference_", 0) == 0 ? 60.0
+                                                             : std::min(jobs[j].run.maxWallSeconds, 3.0);
+        };
+        double totalCost = 0, doneCost = 0;
+        for (std::size_t j = 0; j < jobs.size(); ++j) totalCost += cost(j);
+        int done = 0;
+        const auto wall0 = std::chrono::steady_clock::now();
+        flexbeam::validation::runParallel(
+            jobs.size(), threads,
+            [&](std::size_t j) {
                 try {
-                    results[j] = simulate(jobs[j].key, jobs[j].run);
+                    bool hit = false;
+                    results[j] = jobs[j].group.rfind("reference_", 0) == 0
+                                     ? cache.simulate(jobs[j].key, jobs[j].run, &hit)
+                                     : simulate(jobs[j].key, jobs[j].run);
+                    fromCache[j] = hit;
                 } catch (const std::exception& e) { // a model that cannot be built
                     results[j].key = jobs[j].key;
                     results[j].failed = true;
                     results[j].message = std::string("could not build the model: ") + e.what();
                 }
-                std::lock_guard<std::mutex> lock(mutex);
-                std::printf("  [%3d/%zu] %-14s %-28s %7.2f s wall %9ld steps%s\n", ++done,
+            },
+            [&](std::size_t j) {
+                doneCost += fromCache[j] ? 0.0 : cost(j);
+                if (fromCache[j]) totalCost -= cost(j);
+                const double elapsed =
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0)
+                        .count();
+                std::printf("  [%3d/%zu] %-14s %-28s %7.2f s wall %9ld steps%s  (%s)\n", ++done,
                             jobs.size(), jobs[j].group.c_str(), jobs[j].key.c_str(),
                             results[j].wallSeconds, results[j].steps,
                             results[j].failed     ? "  FAILED"
                             : results[j].diverged ? "  diverged"
-                                                  : "");
+                            : fromCache[j]        ? "  cached"
+                                                  : "",
+                            flexbeam::validation::progressNote(doneCost, totalCost, elapsed)
+                                .c_str());
                 std::fflush(stdout);
-            }
-        };
-        std::vector<std::thread> pool;
-        for (unsigned i = 0; i < threads; ++i) pool.emplace_back(worker);
-        for (auto& t : pool) t.join();
+            });
 
         // ---- JSON -------------------------------------------------------------
         std::map<std::string, const RunResult*> refs;
@@ -276,6 +377,12 @@ int main(int argc, char** argv) {
                 const RunResult* ref = refs.at("reference_ex" + job.group.substr(11));
                 js << ", \"rms_error_m\": "
                    << num(r.failed || r.diverged ? NAN : rmsTipError(r.series, ref->series));
+            }
+            if (job.group == "stiffdamp") {
+                const RunResult* ref = refs.at("reference_stiffdamp_" + job.tags.at("model_name"));
+                js << ", \"rms_error_m\": "
+                   << num(r.failed || r.diverged || ref->failed ? NAN
+                                                               : rmsTipError(r.series, ref->series));
             }
             if (!r.series.energy.empty()) {
                 const double E0 = r.series.energy.front();

@@ -13,7 +13,12 @@
 #      speed-accuracy / stability study                    -> performance.md, performance.json
 # all in build/validation/ (figures/, data/ beside), and prints summaries.
 # Usage: ./validation/run.sh [--full] [--paper-only]
-#   --full        adds the n = 32 mesh, the n = 64 reference and 1000-period runs (slow)
+#   (default)     the quick set: every step with fewer meshes, variants and
+#                 periods; about 4 minutes on 2 cores once the reference runs
+#                 are cached in build/validation/cache (keyed by their inputs
+#                 and the build), about 6 the first time
+#   --full        everything: n = 8 and 32 meshes, the n = 64 reference, all
+#                 integrators, 1000-period runs (about an hour)
 #   --paper-only  skips the performance study
 # Exit status: non-zero if a CCM number is outside its stated tolerance or a
 # program fails.
@@ -39,7 +44,36 @@ mkdir -p "$out"
 # not be the first python3 on PATH.
 py=/usr/bin/python3
 
-echo "== 1/5 paper validation"
+# Progress: each step says what runs and about how long is left, from the
+# durations of the previous run of the same set (or typical ones on 2 cores).
+set_name=quick
+[ "${#full[@]}" -gt 0 ] && set_name=full
+timing="$out/step_seconds_$set_name.txt"
+if [ "$set_name" = quick ]; then
+    estimate=(10 60 35 25 110)
+else
+    estimate=(600 300 120 200 2400)
+fi
+if [ -f "$timing" ]; then
+    read -r -a previous < "$timing" || true
+    [ "${#previous[@]}" -eq 5 ] && estimate=("${previous[@]}")
+fi
+[ "$paper_only" -eq 1 ] && estimate[4]=0
+took=(0 0 0 0 0)
+start_all=$SECONDS
+step_start=$SECONDS
+current=-1
+begin() { # begin INDEX TITLE
+    if [ "$current" -ge 0 ]; then took[$current]=$((SECONDS - step_start)); fi
+    current=$1
+    step_start=$SECONDS
+    local left=0 i
+    for ((i = $1; i < 5; i++)); do left=$((left + estimate[i])); done
+    printf '== %d/5 %s  (%d s elapsed, about %d s left)\n' $(($1 + 1)) "$2" \
+        $((SECONDS - start_all)) "$left"
+}
+
+begin 0 "paper validation (Examples 4.1 and 4.2)"
 status=0
 "$root/build/validation/paper_validation" --out "$out" "${full[@]}" || status=$?
 if [ "$status" -ge 2 ]; then
@@ -48,14 +82,14 @@ if [ "$status" -ge 2 ]; then
 fi
 "$py" "$root/validation/make_figures.py" "$out"
 
-echo "== 2/5 flexible links"
+begin 1 "flexible links (two-link arm vs rigid-finite-element chains, slider-crank)"
 mkdir -p "$out/data"
 "$root/build/examples/flexible_slider_crank" --csv "$out/data/slider_crank.csv" > "$out/slider_crank.txt"
 tail -n 2 "$out/slider_crank.txt"
 "$root/build/validation/links_validation" --out "$out" "${full[@]}"
 "$py" "$root/validation/make_links.py" "$out"
 
-echo "== 3/5 3-D beams"
+begin 2 "3-D beams (rotating cantilever vs Wright et al., propeller moment, droop)"
 b3=0
 "$root/build/validation/beam3d_validation" --out "$out" "${full[@]}" || b3=$?
 if [ "$b3" -ge 2 ]; then
@@ -65,7 +99,7 @@ fi
 [ "$b3" -ne 0 ] && status=1
 "$py" "$root/validation/make_beam3d.py" "$out"
 
-echo "== 4/5 loads along the beam"
+begin 3 "loads along the beam (root moment, hub reaction, convergence, cost)"
 ld=0
 "$root/build/validation/loads_validation" --out "$out" "${full[@]}" || ld=$?
 if [ "$ld" -ge 2 ]; then
@@ -76,11 +110,15 @@ fi
 "$py" "$root/validation/make_loads.py" "$out"
 
 if [ "$paper_only" -eq 0 ]; then
-    echo "== 5/5 performance study"
-    "$root/build/validation/bench_rhs" --benchmark_min_time=0.1 \
+    begin 4 "performance study (cost per right-hand side, speed-accuracy frontier, extremes)"
+    if [ "$set_name" = quick ]; then min_time=0.05; else min_time=0.2; fi
+    "$root/build/validation/bench_rhs" --benchmark_min_time="$min_time" \
         --benchmark_out="$out/bench_rhs.json" --benchmark_out_format=json
     "$root/build/validation/performance" --out "$out" "${full[@]}"
     "$py" "$root/validation/make_performance.py" "$out"
 fi
+took[$current]=$((SECONDS - step_start))
+echo "${took[*]}" > "$timing"
+echo "validation: $set_name set done in $((SECONDS - start_all)) s (steps: ${took[*]} s)"
 echo "validation: report at $out/report.md, performance at $out/performance.md"
 exit "$status"
