@@ -139,11 +139,18 @@ inline CommandLine parseCommandLine(int argc, char** argv) {
 }
 
 // RMS over time of the tip-deflection difference of two series, m.
+// Only samples at the same time count (a series that ends early, or one
+// with an extra sample, is not compared out of step).
 inline double rmsTipError(const Series& a, const Series& ref) {
     const std::size_t n = std::min(a.tip.size(), ref.tip.size());
     double s2 = 0;
-    for (std::size_t k = 0; k < n; ++k) s2 += std::pow(a.tip[k] - ref.tip[k], 2);
-    return n ? std::sqrt(s2 / double(n)) : NAN;
+    std::size_t used = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+        if (std::abs(a.t[k] - ref.t[k]) > 1e-9 * std::max(1.0, std::abs(ref.t[k]))) continue;
+        s2 += std::pow(a.tip[k] - ref.tip[k], 2);
+        ++used;
+    }
+    return used ? std::sqrt(s2 / double(used)) : NAN;
 }
 
 // A number for JSON: 6 significant digits, null if not finite.
@@ -377,7 +384,11 @@ inline RunResult simulate(const std::string& key, const HubBeamRun& r) {
     std::unique_ptr<SimTK::Integrator> integ = makeIntegrator(r.integrator, system);
     integ->setAccuracy(r.accuracy);
     integ->setAllowInterpolation(false); // steps end on output times and torque breaks
-    integ->setFinalTime(r.duration);
+    // The final time one output interval beyond the last output: CPodes
+    // otherwise declares the end of the simulation one output early (it
+    // returned EndOfSimulation at 2.99 s when asked for 3 s), which put a
+    // duplicate of the previous sample at the end of its series.
+    integ->setFinalTime(r.duration + r.dtOut);
     SimTK::TimeStepper ts(system, *integ);
     RunResult out;
     out.key = key;

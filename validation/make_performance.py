@@ -115,6 +115,13 @@ def main():
         "rhs": {"n": n_list, "ns_per_rhs": t_rhs, "beam_eval_ns": t_eval, "exponent": exponent,
                 "t512_over_t16": t512 / t16,
                 "embedded_over_standalone_n16": t16 / standalone16,
+                # Issue targets: flexbeam's added cost (embedded realization
+                # minus the rigid system's alone) over the beam evaluation,
+                # target <= 1.3; a 3-mode beam over the bare hub, target <= 1.6.
+                "added_over_beam_n16": (t16 - rigid) / t_eval[n_list.index(16)],
+                "modal_k3_over_bare_hub": features["modal_k3"] / rigid
+                if "modal_k3" in features else None,
+                "targets": {"added_over_beam_n16": 1.3, "modal_k3_over_bare_hub": 1.6},
                 "split_n16_ns": {"beam_evaluation": t_eval[n_list.index(16)],
                                  "coupling_and_bookkeeping": coupling16,
                                  "rigid_hub_realization": rest16},
@@ -252,6 +259,15 @@ def main():
                  f"{t_eval[n_list.index(16)] / 1e3:.1f} us there, less than Simbody's realization "
                  f"of the bare one-body system. The overhead does not grow with n, so the ratio "
                  f"falls as n grows.{tail}")
+    added = (t16 - rigid) / t_eval[n_list.index(16)]
+    k3 = features["modal_k3"] / rigid if "modal_k3" in features else float("nan")
+    L.append(f"- flexbeam's added cost over the beam evaluation at n = 16 (embedded minus the "
+             f"bare hub's realization, over BeamModel::evaluate): **{added:.2f}** (target <= 1.3: "
+             f"{'met' if added <= 1.3 else 'MISSED'}); a 3-mode beam on a pinned hub over the bare "
+             f"hub: **{k3:.2f}** (target <= 1.6: {'met' if k3 <= 1.6 else 'MISSED'}). One "
+             f"SimbodyMatterSubsystem::calcAcceleration (A0, a second forward-dynamics pass of the "
+             f"rigid system) costs {calc / 1e3:.2f} us of the added {(t16 - rigid) / 1e3:.2f} us; "
+             f"the README (Choosing speed or accuracy) has the profile.")
     L.append("\n![rhs scaling](figures/perf_rhs_scaling.png)\n")
     L.append("Per-feature cost at n = 16 (realize to Acceleration):\n")
     L.append("| feature | us | vs CCM base |")
