@@ -18,8 +18,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <mutex>
-#include <thread>
 
 using namespace flexbeam;
 using flexbeam::validation::HubBeamRun;
@@ -169,34 +167,32 @@ int main(int argc, char** argv) {
         std::sort(runs.begin(), runs.end(), [](const LoadRun& a, const LoadRun& b) {
             return a.n > b.n || (a.n == b.n && a.key > b.key);
         });
-        std::mutex mtx;
-        std::size_t next = 0, done = 0;
-        const auto wall0 = std::chrono::steady_clock::now();
-        auto worker = [&] {
-            for (;;) {
-                std::size_t i;
-                {
-                    std::lock_guard<std::mutex> lock(mtx);
-                    if (next >= runs.size())
-                        return;
-                    i = next++;
-                }
-                runLoads(runs[i], runs[i].key.rfind("ex2", 0) == 0 && runs[i].n == 16);
-                std::lock_guard<std::mutex> lock(mtx);
-                ++done;
-                std::printf("loads: %-7s done in %5.1f s (%zu/%zu, %.0f s elapsed)\n",
-                            runs[i].key.c_str(), runs[i].wall, done, runs.size(),
-                            std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                                          wall0)
-                                .count());
-                std::fflush(stdout);
-            }
+        // Progress with the time left, from a cost of n^2 per simulated
+        // second (an explicit step shrinks like 1/n^2), Example 4.1's stiffer
+        // beam 20 times Example 4.2's (measured roughly).
+        auto cost = [](const LoadRun& r) {
+            return double(r.n) * r.n * r.run.duration * (r.key.rfind("ex1", 0) == 0 ? 20 : 1);
         };
-        std::vector<std::thread> pool;
-        for (unsigned k = 0; k < cl.threads; ++k)
-            pool.emplace_back(worker);
-        for (auto& th : pool)
-            th.join();
+        double total = 0, doneCost = 0;
+        for (const LoadRun& r : runs) total += cost(r);
+        std::size_t done = 0;
+        const auto wall0 = std::chrono::steady_clock::now();
+        validation::runParallel(
+            runs.size(), cl.threads,
+            [&](std::size_t i) {
+                runLoads(runs[i], runs[i].key.rfind("ex2", 0) == 0 && runs[i].n == 16);
+            },
+            [&](std::size_t i) {
+                doneCost += cost(runs[i]);
+                std::printf("loads: %-7s done in %5.1f s (%zu/%zu, %s)\n", runs[i].key.c_str(),
+                            runs[i].wall, ++done, runs.size(),
+                            validation::progressNote(doneCost, total,
+                                                     std::chrono::duration<double>(
+                                                         std::chrono::steady_clock::now() - wall0)
+                                                         .count())
+                                .c_str());
+                std::fflush(stdout);
+            });
         for (const LoadRun& r : runs)
             if (!r.error.empty()) {
                 std::cerr << "loads_validation: " << r.key << " failed: " << r.error << "\n";

@@ -73,13 +73,23 @@ begin() { # begin INDEX TITLE
         $((SECONDS - start_all)) "$left"
 }
 
-begin 0 "paper validation (Examples 4.1 and 4.2)"
+# checked PROGRAM: runs a validation program; exit 1 (a number outside its
+# tolerance) marks the run as failed at the end, exit >= 2 (the program
+# failed) stops it.
+checked() {
+    local rc=0
+    "$root/build/validation/$1" --out "$out" "${full[@]}" || rc=$?
+    if [ "$rc" -ge 2 ]; then
+        echo "validation: $1 failed (exit $rc)" >&2
+        exit "$rc"
+    fi
+    [ "$rc" -ne 0 ] && status=1
+    return 0
+}
+
 status=0
-"$root/build/validation/paper_validation" --out "$out" "${full[@]}" || status=$?
-if [ "$status" -ge 2 ]; then
-    echo "validation: paper_validation failed (exit $status)" >&2
-    exit "$status"
-fi
+begin 0 "paper validation (Examples 4.1 and 4.2)"
+checked paper_validation
 "$py" "$root/validation/make_figures.py" "$out"
 
 begin 1 "flexible links (two-link arm vs rigid-finite-element chains, slider-crank)"
@@ -90,23 +100,11 @@ tail -n 2 "$out/slider_crank.txt"
 "$py" "$root/validation/make_links.py" "$out"
 
 begin 2 "3-D beams (rotating cantilever vs Wright et al., propeller moment, droop)"
-b3=0
-"$root/build/validation/beam3d_validation" --out "$out" "${full[@]}" || b3=$?
-if [ "$b3" -ge 2 ]; then
-    echo "validation: beam3d_validation failed (exit $b3)" >&2
-    exit "$b3"
-fi
-[ "$b3" -ne 0 ] && status=1
+checked beam3d_validation
 "$py" "$root/validation/make_beam3d.py" "$out"
 
 begin 3 "loads along the beam (root moment, hub reaction, convergence, cost)"
-ld=0
-"$root/build/validation/loads_validation" --out "$out" "${full[@]}" || ld=$?
-if [ "$ld" -ge 2 ]; then
-    echo "validation: loads_validation failed (exit $ld)" >&2
-    exit "$ld"
-fi
-[ "$ld" -ne 0 ] && status=1
+checked loads_validation
 "$py" "$root/validation/make_loads.py" "$out"
 
 if [ "$paper_only" -eq 0 ]; then
@@ -118,7 +116,8 @@ if [ "$paper_only" -eq 0 ]; then
     "$py" "$root/validation/make_performance.py" "$out"
 fi
 took[$current]=$((SECONDS - step_start))
-echo "${took[*]}" > "$timing"
+# The estimates of the next run: only a run of every step can give them.
+[ "$paper_only" -eq 0 ] && echo "${took[*]}" > "$timing"
 echo "validation: $set_name set done in $((SECONDS - start_all)) s (steps: ${took[*]} s)"
 echo "validation: report at $out/report.md, performance at $out/performance.md"
 exit "$status"
