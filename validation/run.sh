@@ -50,7 +50,7 @@ set_name=quick
 [ "${#full[@]}" -gt 0 ] && set_name=full
 timing="$out/step_seconds_$set_name.txt"
 if [ "$set_name" = quick ]; then
-    estimate=(10 60 35 25 110)
+    estimate=(100 50 25 15 220) # a first run (nothing cached yet)
 else
     estimate=(600 300 120 200 2400)
 fi
