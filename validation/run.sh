@@ -52,7 +52,7 @@ timing="$out/step_seconds_$set_name.txt"
 if [ "$set_name" = quick ]; then
     estimate=(100 50 25 15 220) # a first run (nothing cached yet)
 else
-    estimate=(600 300 120 200 2400)
+    estimate=(600 300 120 200 2400) # rough: the full set was not timed end to end
 fi
 if [ -f "$timing" ]; then
     read -r -a previous < "$timing" || true
