@@ -180,3 +180,27 @@ TEST(ModalReduction, BadRequestsAreExplained) {
     o.modal.spinRate = 5.0; // above the TLM's critical rate 3.44 rad/s
     EXPECT_NE(message(o).find("not positive definite"), std::string::npos) << message(o);
 }
+
+// The report-interval default keeps exactly the clamped modes below the
+// reports' Nyquist frequency, and says what is wrong with a bad interval.
+TEST(ModalReduction, ReportIntervalDefaultKeepsTheModesBelowNyquist) {
+    for (double dt : {0.1, 0.01, 0.002}) {
+        BeamOptions o;
+        o.length = 1.8;
+        o.numElements = 16;
+        o.tipMass = 0.09;
+        const BeamModel fe(test::example2Section(), o);
+        const Eigen::VectorXd w = fe.naturalFrequencies();
+        const int below = int((w.array() < M_PI / dt).count());
+        o.modal = ModalOptions::resolvedBy(dt);
+        EXPECT_TRUE(o.modal.enabled);
+        EXPECT_DOUBLE_EQ(o.modal.cutoffFrequency, M_PI / dt);
+        const BeamModel reduced(test::example2Section(), o);
+        std::cout << "dt = " << dt << " s: " << reduced.numCoordinates() << " modes below "
+                  << 0.5 / dt << " Hz\n";
+        EXPECT_EQ(reduced.numCoordinates(), std::max(1, below)) << dt;
+        EXPECT_LT(reduced.modalFrequencies().maxCoeff(), M_PI / dt);
+    }
+    for (double bad : {0.0, -0.01, std::nan(""), std::numeric_limits<double>::infinity()})
+        EXPECT_THROW(ModalOptions::resolvedBy(bad), std::invalid_argument) << bad;
+}

@@ -105,6 +105,17 @@ int main(int argc, char** argv) {
                 r.section.axialStiffness = ex == 1 ? 1.0e5 : 6.8952e10 * 0.00025;
                 add("n4_axial", r, {{"model", "flexbeam"}, {"n", "4"}, {"axial", "true"}});
             }
+            {
+                // The default ModalOptions::resolvedBy() picks from the
+                // report interval: every mode below the reports' Nyquist
+                // frequency.
+                HubBeamRun r = base(16);
+                r.accuracy = 1e-6;
+                r.options.modal = flexbeam::ModalOptions::resolvedBy(r.dtOut);
+                const int k = flexbeam::BeamModel(r.section, r.options).numCoordinates();
+                add("modal_nyquist", r,
+                    {{"model", "flexbeam"}, {"n", "16"}, {"k", std::to_string(k)}});
+            }
             for (int k : {1, 2, 3, 5, 8}) {
                 HubBeamRun r = base(16);
                 r.accuracy = 1e-6;

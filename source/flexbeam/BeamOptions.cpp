@@ -69,6 +69,16 @@ int dofsPerNodeOf(const BeamOptions& o) {
     return 2 + (o.axialDofs ? 1 : 0) + (o.outOfPlaneBending ? 2 : 0) + (o.torsion ? 1 : 0);
 }
 
+ModalOptions ModalOptions::resolvedBy(double dt) {
+    if (!std::isfinite(dt) || !(dt > 0))
+        detail::rejectInput("ModalOptions::resolvedBy: the report interval dt", dt, "s",
+                            "be positive and finite");
+    ModalOptions m;
+    m.enabled = true;
+    m.cutoffFrequency = M_PI / dt;
+    return m;
+}
+
 void validateBeamInput(const BeamSection& s, const BeamOptions& o) {
     using detail::rejectInput;
     requirePositive("BeamSection.massPerLength (rho)", s.massPerLength, "kg/m");

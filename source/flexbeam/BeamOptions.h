@@ -104,6 +104,14 @@ struct ModalOptions {
     /** Distance r of F's origin from the reference spin axis, m (>= 0), along
     -x_F (the paper's hub radius r_A). */
     double spinRadius = 0;
+    /** A default from the report interval @p dt (s, > 0): reduction on, every
+    mode below the Nyquist frequency of the reports, cutoffFrequency = pi / dt
+    rad/s (1 / (2 dt) Hz): the modes a record at that interval can show. In
+    the quick validation this picks k = 6 for Example 4.2 (dt = 0.01 s) and
+    k = 3 for Example 4.1 (dt = 1 ms); performance.md, "modal_nyquist",
+    gives their errors and wall times. Throws std::invalid_argument for dt
+    not positive and finite. */
+    static ModalOptions resolvedBy(double dt);
 };
 
 /** Everything about a beam except its section and where it is attached. */
