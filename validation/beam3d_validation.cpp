@@ -23,8 +23,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <mutex>
-#include <thread>
 
 using namespace flexbeam;
 using flexbeam::validation::CommandLine;
@@ -372,28 +370,14 @@ int main(int argc, char** argv) {
                                                    blade.r, blade.tipMass, blade.g);
                 runs.push_back(std::move(r));
             }
-        std::mutex mtx;
-        std::size_t next = 0;
-        auto worker = [&] {
-            for (;;) {
-                std::size_t i;
-                {
-                    std::lock_guard<std::mutex> lock(mtx);
-                    if (next >= runs.size())
-                        return;
-                    i = next++;
-                    std::printf("D. running spin-up %s (%zu/%zu)\n", runs[i].key.c_str(), i + 1,
-                                runs.size());
-                    std::fflush(stdout);
-                }
-                runDroop(runs[i], blade);
-            }
-        };
-        std::vector<std::thread> pool;
-        for (unsigned k = 0; k < cl.threads; ++k)
-            pool.emplace_back(worker);
-        for (auto& th : pool)
-            th.join();
+        std::size_t done = 0;
+        flexbeam::validation::runParallel(
+            runs.size(), cl.threads, [&](std::size_t i) { runDroop(runs[i], blade); },
+            [&](std::size_t i) {
+                std::printf("D. spin-up %s done (%zu/%zu)\n", runs[i].key.c_str(), ++done,
+                            runs.size());
+                std::fflush(stdout);
+            });
         const double rest = reference::staticFlapDroop(blade.EIflap, blade.rho, blade.L, 0,
                                                        blade.r, blade.tipMass, blade.g);
         std::printf("D. tip droop at the end of each spin-up (m); static ODE solution\n");

@@ -21,7 +21,6 @@
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <mutex>
 
 using namespace flexbeam::validation;
 using flexbeam::Beam;
@@ -263,29 +262,15 @@ int main(int argc, char** argv) {
                     {"flexbeam_n" + std::to_string(n) + sfx, "flexbeam", n, 0, Theta});
         }
         runs.push_back({"flexbeam_n8_modal3", "flexbeam", 8, 3, 1.0});
-        // Two worker threads; independent Simbody systems.
-        std::mutex mtx;
-        std::size_t next = 0;
-        auto worker = [&] {
-            for (;;) {
-                std::size_t i;
-                {
-                    std::lock_guard<std::mutex> lock(mtx);
-                    if (next >= runs.size())
-                        return;
-                    i = next++;
-                    std::printf("links: running %s (%zu/%zu)\n", runs[i].key.c_str(),
-                                i + 1, runs.size());
-                    std::fflush(stdout);
-                }
-                runArm(runs[i], arm);
-            }
-        };
-        std::vector<std::thread> pool;
-        for (unsigned k = 0; k < cl.threads; ++k)
-            pool.emplace_back(worker);
-        for (auto& th : pool)
-            th.join();
+        // Worker threads, one independent Simbody system per run.
+        std::size_t done = 0;
+        flexbeam::validation::runParallel(
+            runs.size(), cl.threads, [&](std::size_t i) { runArm(runs[i], arm); },
+            [&](std::size_t i) {
+                std::printf("links: %s done (%zu/%zu)\n", runs[i].key.c_str(), ++done,
+                            runs.size());
+                std::fflush(stdout);
+            });
         std::map<std::string, const ArmRun*> byKey;
         for (const ArmRun& r : runs) {
             if (!r.error.empty()) {

@@ -7,7 +7,6 @@ OUT/report.md and adds "beam3d" to OUT/summary.json.
 
 Usage: make_beam3d.py OUT
 """
-import csv
 import json
 import os
 import sys
@@ -17,11 +16,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-
-def load_csv(path):
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
-    return {k: [float(r[k]) for r in rows] for k in rows[0]}
+from reportlib import load_csv, publish  # noqa: E402
 
 
 def main():
@@ -154,23 +149,14 @@ def main():
         f"The CCM follows the stiffening to {d['worst_ccm']:.1e}; the TLM droops as much at 30 "
         "rad/s as at rest.\n")
     L.append("![spin-up droop](figures/fig_3d_droop.png)\n")
-    with open(os.path.join(out, "report.md"), "a") as f:
-        f.write("\n".join(L) + "\n")
-    spath = os.path.join(out, "summary.json")
-    summary = {}
-    if os.path.exists(spath):
-        with open(spath) as f:
-            summary = json.load(f)
-    summary["beam3d"] = {
+    publish(out, L, "beam3d", {
         "worst_flap_vs_wright": fr["worst_flap"],
         "worst_lag_vs_wright": fr["worst_lag"],
         "worst_shooting_vs_wright": fr["worst_ode"],
         "worst_hub_tip_vs_shooting": max(h["error"] for h in b["hub"]),
         "worst_ccm_droop": d["worst_ccm"],
         "failures": b["failures"],
-    }
-    with open(spath, "w") as f:
-        json.dump(summary, f, indent=2)
+    })
     print(f"beam3d: report section appended; flap vs Wright et al. {fr['worst_flap']:.1e}, "
           f"lag {fr['worst_lag']:.1e}, spin-up droop {d['worst_ccm']:.1e}")
 

@@ -8,7 +8,6 @@ OUT/report.md and adds "links" to OUT/summary.json.
 
 Usage: make_links.py OUT
 """
-import csv
 import json
 import math
 import os
@@ -19,11 +18,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-
-def load_csv(path):
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
-    return {k: [float(r[k]) for r in rows] for k in rows[0]}
+from reportlib import load_csv, publish  # noqa: E402
 
 
 def main():
@@ -256,16 +251,7 @@ def main():
                          "energy_budget_J": max(budget),
                          "crank_work_J": max(abs(w) for w in sc["motion_work"])},
     })
-    with open(os.path.join(out, "report.md"), "a") as f:
-        f.write("\n".join(L) + "\n")
-    spath = os.path.join(out, "summary.json")
-    summary = {}
-    if os.path.exists(spath):
-        with open(spath) as f:
-            summary = json.load(f)
-    summary["links"] = summary_links
-    with open(spath, "w") as f:
-        json.dump(summary, f, indent=2)
+    publish(out, L, "links", summary_links)
     print(f"links: report section appended to {os.path.join(out, 'report.md')}; "
           f"flexbeam vs extrapolated RFE chain, link 1 tip: {100 * e1:.2f} % (Theta = 1), "
           f"{100 * e2:.3f} % (Theta = 0.5); slider-crank energy budget {max(budget):.1e} J")

@@ -7,7 +7,6 @@ section to OUT/report.md and adds "loads" to OUT/summary.json.
 
 Usage: make_loads.py OUT
 """
-import csv
 import json
 import math
 import os
@@ -18,11 +17,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-
-def load_csv(path):
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
-    return {k: [float(r[k]) for r in rows] for k in rows[0]}
+from reportlib import load_csv, publish  # noqa: E402
 
 
 def order(rows, key):
@@ -174,16 +169,7 @@ def main():
           f"over the {c['n'] + 1} nodes {c['max_stress_us']:.0f} us "
           f"({c['max_stress_us'] / c['rhs_us']:.0f}x). Nothing is computed unless asked for: "
           f"a right-hand side does not change.", ""]
-    with open(os.path.join(out, "report.md"), "a") as f:
-        f.write("\n".join(L) + "\n")
-    spath = os.path.join(out, "summary.json")
-    s = {}
-    if os.path.exists(spath):
-        with open(spath) as f:
-            s = json.load(f)
-    s["loads"] = summary
-    with open(spath, "w") as f:
-        json.dump(s, f, indent=2)
+    publish(out, L, "loads", summary)
     print(f"loads: report section appended; root reaction = force summation to "
           f"{j['root_consistency_relative']:.1e}; displacement vs force summation at n = {nref}: "
           f"{100 * summary['ex1']['displacement_floor_relative']:.2f} % (Ex. 4.1), "
