@@ -13,6 +13,8 @@ add_library(flexbeam
     flexbeam/BeamSubsystem.cpp
     flexbeam/Coupling.cpp
     flexbeam/CarriedBodies.cpp
+    flexbeam/ChildBeams.cpp
+    flexbeam/Statics.cpp
     flexbeam/Beam.cpp
     flexbeam/BeamLoads.cpp
     flexbeam/BeamMeasure.cpp

@@ -34,6 +34,11 @@ struct AttachedBody {
     /** Inertia about the mass centre, expressed in S, kg m^2; symmetric and
     positive semi-definite. */
     Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
+    /** A port without inertia: a section where loads enter the beam and
+    whose motion is an output (the root of a beam clamped to this one,
+    Beam's child constructor). mass, massCenter and inertia must then be
+    zero. */
+    bool massless = false;
 };
 
 /** Pose and velocity of an attached body's section frame S relative to the

@@ -25,36 +25,107 @@ Beam::Beam(BeamSubsystem& beams, const MobilizedBody& hub, const Transform& X_BF
         throw std::invalid_argument(
             "flexbeam::Beam: the hub must be a moving body, got Ground; clamp the beam to a "
             "MobilizedBody (Weld it to Ground for a fixed base)");
+    validateBeamInput(section, options);
     BeamSubsystem::Guts::BeamRecord record;
     record.hub = hub.getMobilizedBodyIndex();
     record.X_BF = X_BF;
     record.section = section;
     record.options = options;
+    if (options.floatingFrames > 1) {
+        index_ = guts_->addSplitBeam(std::move(record));
+        return;
+    }
     record.model = std::make_shared<const BeamModel>(section, options);
     index_ = guts_->addBeam(std::move(record));
 }
 
-int Beam::carry(const MobilizedBody& body, double station, const Transform& X_SB,
-                double stabilizationRate) {
-    return guts_->carry(index_, body, station, X_SB, stabilizationRate);
+Beam::Beam(BeamSubsystem& beams, const Beam& parent, double station,
+           const SimTK::Rotation& R_SF, const BeamSection& section,
+           const BeamOptions& options)
+    : guts_(&beams.updGuts()), index_(-1) {
+    if (parent.guts_ != guts_)
+        throw std::invalid_argument(
+            "flexbeam::Beam: the parent beam belongs to another BeamSubsystem; a beam can "
+            "be clamped only to a beam of its own subsystem");
+    const double L = parent.getLength();
+    if (!(station >= 0 && station <= L))
+        throw std::invalid_argument(
+            "flexbeam::Beam: the station on the parent beam must lie in [0, L] = [0, " +
+            std::to_string(L) + "] m, got " + std::to_string(station) + " m");
+    if (options.floatingFrames > 1)
+        throw std::invalid_argument(
+            "flexbeam::Beam: BeamOptions.floatingFrames (k) of a beam clamped to another "
+            "beam must be 1, got " +
+            std::to_string(options.floatingFrames) +
+            " (split it by clamping pieces to each other's tips)");
+    validateBeamInput(section, options);
+    const auto [piece, local] = guts_->locate(parent.index_, station);
+    BeamSubsystem::Guts::BeamRecord record;
+    record.section = section;
+    record.options = options;
+    record.model = std::make_shared<const BeamModel>(section, options);
+    index_ = guts_->addChildBeam(piece, local, R_SF, std::move(record));
 }
 
-int Beam::getNumCarriedBodies() const { return int(guts_->beam(index_).carried.size()); }
+int Beam::carry(const MobilizedBody& body, double station, const Transform& X_SB,
+                double stabilizationRate) {
+    if (!(station >= 0 && station <= getLength()))
+        return guts_->carry(index_, body, station, X_SB, stabilizationRate); // its message
+    const auto [piece, local] = guts_->locate(index_, station);
+    const int k = guts_->carry(piece, body, local, X_SB, stabilizationRate);
+    int before = 0;
+    for (int p : guts_->piecesOf(index_)) {
+        if (p == piece)
+            break;
+        before += int(guts_->beam(p).carried.size());
+    }
+    return before + k;
+}
+
+namespace {
+// The piece and local index of carried body k of a (split) beam; piece -1 if
+// there is no such body.
+std::pair<int, int> carriedPiece(const BeamSubsystem::Guts& g, int beam, int k) {
+    for (int p : g.piecesOf(beam)) {
+        const int n = int(g.beam(p).carried.size());
+        if (k >= 0 && k < n)
+            return {p, k};
+        k -= n;
+    }
+    return {-1, -1};
+}
+} // namespace
+
+int Beam::getNumCarriedBodies() const {
+    int n = 0;
+    for (int p : guts_->piecesOf(index_))
+        n += int(guts_->beam(p).carried.size());
+    return n;
+}
 
 MobilizedBodyIndex Beam::getCarriedBodyIndex(int k) const {
-    return guts_->beam(index_).carried.at(k).body;
+    const auto [p, j] = carriedPiece(*guts_, index_, k);
+    if (p < 0)
+        throw std::out_of_range("flexbeam::Beam::getCarriedBodyIndex: carried body " +
+                                std::to_string(k) + " does not exist");
+    return guts_->beam(p).carried[j].body;
 }
 
 double Beam::getCarriedBodyStation(int k) const {
-    return guts_->beam(index_).carried.at(k).station;
+    const auto [p, j] = carriedPiece(*guts_, index_, k);
+    if (p < 0)
+        throw std::out_of_range("flexbeam::Beam::getCarriedBodyStation: carried body " +
+                                std::to_string(k) + " does not exist");
+    return guts_->beam(p).carried[j].station + pieceStartOf(p);
 }
 
 Beam::AttachmentError Beam::calcAttachmentError(const State& s, int k) const {
-    if (k < 0 || k >= getNumCarriedBodies())
+    const auto [p, j] = carriedPiece(*guts_, index_, k);
+    if (p < 0)
         throw std::invalid_argument("flexbeam::Beam::calcAttachmentError: carried body " +
                                     std::to_string(k) + " does not exist (the beam carries " +
                                     std::to_string(getNumCarriedBodies()) + ")");
-    const BeamSubsystem::Guts::Attachment a = guts_->attachment(s, index_, k);
+    const BeamSubsystem::Guts::Attachment a = guts_->attachment(s, p, j);
     AttachmentError e;
     e.rotation = toSimTK(Eigen::Vector3d(a.poseError.head<3>()));
     e.position = toSimTK(Eigen::Vector3d(a.poseError.tail<3>()));
@@ -63,61 +134,175 @@ Beam::AttachmentError Beam::calcAttachmentError(const State& s, int k) const {
     return e;
 }
 
+void Beam::checkArcLength(const char* caller, double x) const {
+    if (!(x >= 0 && x <= getLength()))
+        throw std::invalid_argument(std::string("flexbeam::Beam::") + caller +
+                                    ": x must lie in [0, L] = [0, " +
+                                    std::to_string(getLength()) + "] m, got " +
+                                    std::to_string(x));
+}
+
 SimTK::Transform Beam::findSectionTransformInGround(const State& s, double x) const {
-    if (!(x >= 0 && x <= getModel().length()))
-        throw std::invalid_argument(
-            "flexbeam::Beam::findSectionTransformInGround: x must lie in [0, L] = [0, " +
-            std::to_string(getModel().length()) + "] m, got " + std::to_string(x));
-    const Eigen::VectorXd q = getModel().toFE(guts_->q(s, index_));
-    const Eigen::Vector3d u = getModel().displacement(q, x);
-    const SimTK::Rotation R(toSimTKMat33(getModel().sectionRotation(q, x)));
-    return guts_->X_GF(s, index_) * Transform(R, Vec3(x + u[0], u[1], u[2]));
+    checkArcLength("findSectionTransformInGround", x);
+    const auto [p, xl] = guts_->locate(index_, x);
+    const BeamModel& m = *guts_->beam(p).model;
+    const Eigen::VectorXd q = m.toFE(guts_->q(s, p));
+    const Eigen::Vector3d u = m.displacement(q, xl);
+    const SimTK::Rotation R(toSimTKMat33(m.sectionRotation(q, xl)));
+    return guts_->X_GF(s, p) * Transform(R, Vec3(xl + u[0], u[1], u[2]));
 }
 
 const BeamModel& Beam::getModel() const { return *guts_->beam(index_).model; }
 MobilizedBodyIndex Beam::getHubBodyIndex() const { return guts_->beam(index_).hub; }
 const Transform& Beam::getRootFrameInHub() const { return guts_->beam(index_).X_BF; }
 
-Vector Beam::getQ(const State& s) const { return toSimTK(guts_->q(s, index_)); }
-Vector Beam::getQDot(const State& s) const { return toSimTK(guts_->qd(s, index_)); }
-void Beam::setQ(State& s, const Vector& q) const { guts_->setQ(s, index_, toEigen(q), false); }
-void Beam::setQDot(State& s, const Vector& qd) const {
-    guts_->setQ(s, index_, toEigen(qd), true);
+int Beam::getNumPieces() const { return int(guts_->piecesOf(index_).size()); }
+Beam Beam::getPiece(int i) const {
+    const std::vector<int> pieces = guts_->piecesOf(index_);
+    if (i < 0 || i >= int(pieces.size()))
+        throw std::out_of_range("flexbeam::Beam::getPiece: piece " + std::to_string(i) +
+                                " does not exist (the beam has " +
+                                std::to_string(pieces.size()) + ")");
+    return Beam(guts_, pieces[i]);
 }
+double Beam::getPieceStart(int i) const {
+    getPiece(i); // range check
+    const BeamSubsystem::Guts::BeamRecord& r = guts_->beam(index_);
+    return r.pieceStart.empty() ? 0.0 : r.pieceStart[i];
+}
+double Beam::pieceStartOf(int piece) const {
+    const BeamSubsystem::Guts::BeamRecord& r = guts_->beam(index_);
+    for (std::size_t i = 0; i < r.pieces.size(); ++i)
+        if (r.pieces[i] == piece)
+            return r.pieceStart[i];
+    return 0;
+}
+double Beam::getLength() const {
+    double L = 0;
+    for (int p : guts_->piecesOf(index_))
+        L += guts_->beam(p).options.length;
+    return L;
+}
+int Beam::getNumCoordinates() const {
+    int n = 0;
+    for (int p : guts_->piecesOf(index_))
+        n += guts_->beam(p).model->numCoordinates();
+    return n;
+}
+int Beam::getParentIndex() const { return guts_->beam(index_).parent; }
+
+namespace {
+// Concatenates f(piece) over the pieces of beam b.
+template <class F>
+Eigen::VectorXd concatenated(const BeamSubsystem::Guts& g, int b, F f) {
+    std::vector<Eigen::VectorXd> parts;
+    int n = 0;
+    for (int p : g.piecesOf(b)) {
+        parts.push_back(f(p));
+        n += int(parts.back().size());
+    }
+    Eigen::VectorXd v(n);
+    int at = 0;
+    for (const Eigen::VectorXd& part : parts) {
+        v.segment(at, part.size()) = part;
+        at += int(part.size());
+    }
+    return v;
+}
+} // namespace
+
+Vector Beam::getQ(const State& s) const {
+    return toSimTK(concatenated(*guts_, index_, [&](int p) { return guts_->q(s, p); }));
+}
+Vector Beam::getQDot(const State& s) const {
+    return toSimTK(concatenated(*guts_, index_, [&](int p) { return guts_->qd(s, p); }));
+}
+void Beam::setCoordinates(State& s, const Vector& v, bool rates) const {
+    const Eigen::VectorXd all = toEigen(v);
+    if (all.size() != getNumCoordinates()) {
+        // The per-piece check words the message (sizes of an unsplit beam).
+        if (getNumPieces() == 1)
+            guts_->setQ(s, index_, all, rates);
+        throw std::invalid_argument(std::string("flexbeam::Beam::") +
+                                    (rates ? "setQDot" : "setQ") + ": expected " +
+                                    std::to_string(getNumCoordinates()) +
+                                    " values (Beam::getNumCoordinates(), all pieces), got " +
+                                    std::to_string(all.size()));
+    }
+    int at = 0;
+    for (int p : guts_->piecesOf(index_)) {
+        const int n = guts_->beam(p).model->numCoordinates();
+        guts_->setQ(s, p, all.segment(at, n), rates);
+        at += n;
+    }
+}
+void Beam::setQ(State& s, const Vector& q) const { setCoordinates(s, q, false); }
+void Beam::setQDot(State& s, const Vector& qd) const { setCoordinates(s, qd, true); }
 
 Vector Beam::getFEDeformation(const State& s) const {
-    return toSimTK(getModel().toFE(guts_->q(s, index_)));
+    return toSimTK(concatenated(*guts_, index_, [&](int p) {
+        return guts_->beam(p).model->toFE(guts_->q(s, p));
+    }));
 }
+
+Transform Beam::findTipSectionInRootFrame(const State& s) const {
+    const Transform X_GS = findSectionTransformInGround(s, getLength());
+    return ~guts_->X_GF(s, index_) * X_GS;
+}
+
+namespace {
+// The tip section's angles relative to F: R_FS = Rz(psi) Ry(-chi) Rx(phi).
+Vec3 tipAngles(const Transform& X_FS) {
+    const Vec3 a = X_FS.R().convertThreeAxesRotationToThreeAngles(
+        SimTK::BodyRotationSequence, SimTK::ZAxis, SimTK::YAxis, SimTK::XAxis);
+    return {a[0], -a[1], a[2]}; // psi, chi, phi
+}
+} // namespace
+
 double Beam::getTipDeflection(const State& s) const {
+    if (getNumPieces() > 1)
+        return findTipSectionInRootFrame(s).p()[1];
     return getModel().displacement(getModel().toFE(guts_->q(s, index_)), getModel().length())[1];
 }
 double Beam::getTipOutOfPlaneDeflection(const State& s) const {
+    if (getNumPieces() > 1)
+        return findTipSectionInRootFrame(s).p()[2];
     return getModel().displacement(getModel().toFE(guts_->q(s, index_)), getModel().length())[2];
 }
 double Beam::getTipOutOfPlaneSlope(const State& s) const {
+    if (getNumPieces() > 1)
+        return tipAngles(findTipSectionInRootFrame(s))[1];
     return getModel().outOfPlaneSlope(getModel().toFE(guts_->q(s, index_)), getModel().length());
 }
 double Beam::getTipTwist(const State& s) const {
+    if (getNumPieces() > 1)
+        return tipAngles(findTipSectionInRootFrame(s))[2];
     return getModel().twist(getModel().toFE(guts_->q(s, index_)), getModel().length());
 }
 double Beam::getTipAxialDisplacement(const State& s) const {
+    if (getNumPieces() > 1)
+        return findTipSectionInRootFrame(s).p()[0] - getLength();
     return getModel().displacement(getModel().toFE(guts_->q(s, index_)), getModel().length())[0];
 }
 double Beam::getTipSlope(const State& s) const {
+    if (getNumPieces() > 1)
+        return tipAngles(findTipSectionInRootFrame(s))[0];
     return getModel().slope(getModel().toFE(guts_->q(s, index_)), getModel().length());
 }
 
 Vec3 Beam::getDisplacement(const State& s, double x) const {
-    if (!(x >= 0 && x <= getModel().length()))
-        throw std::invalid_argument("flexbeam::Beam::getDisplacement: x must lie in [0, L] = [0, " +
-                                    std::to_string(getModel().length()) + "] m, got " +
-                                    std::to_string(x));
+    checkArcLength("getDisplacement", x);
+    if (getNumPieces() > 1)
+        return ~guts_->X_GF(s, index_) * findPointLocationInGround(s, x) - Vec3(x, 0, 0);
     return toSimTK(Eigen::Vector3d(getModel().displacement(getModel().toFE(guts_->q(s, index_)), x)));
 }
 
 Vec3 Beam::findPointLocationInGround(const State& s, double x) const {
-    const Vec3 u = getDisplacement(s, x);
-    return guts_->X_GF(s, index_) * Vec3(x + u[0], u[1], u[2]);
+    checkArcLength("findPointLocationInGround", x);
+    const auto [p, xl] = guts_->locate(index_, x);
+    const BeamModel& m = *guts_->beam(p).model;
+    const Eigen::Vector3d u = m.displacement(m.toFE(guts_->q(s, p)), xl);
+    return guts_->X_GF(s, p) * Vec3(xl + u[0], u[1], u[2]);
 }
 
 FrameMotion Beam::calcRootFrameMotion(const State& s) const {
@@ -125,22 +310,37 @@ FrameMotion Beam::calcRootFrameMotion(const State& s) const {
 }
 
 double Beam::calcKineticEnergy(const State& s) const {
-    return getModel().kineticEnergy(guts_->q(s, index_), guts_->qd(s, index_),
-                                    guts_->frameMotion(s, index_));
+    double e = 0;
+    for (int p : guts_->piecesOf(index_))
+        e += guts_->beam(p).model->kineticEnergy(guts_->q(s, p), guts_->qd(s, p),
+                                                  guts_->frameMotion(s, p));
+    return e;
 }
 double Beam::calcStrainEnergy(const State& s) const {
-    return getModel().strainEnergy(guts_->q(s, index_));
+    double e = 0;
+    for (int p : guts_->piecesOf(index_))
+        e += guts_->beam(p).model->strainEnergy(guts_->q(s, p));
+    return e;
 }
 double Beam::calcGravityPotentialEnergy(const State& s) const {
-    return guts_->gravityPotential(s, index_);
+    double e = 0;
+    for (int p : guts_->piecesOf(index_))
+        e += guts_->gravityPotential(s, p);
+    return e;
 }
 double Beam::calcDissipatedPower(const State& s) const {
-    return getModel()
-        .dissipation(guts_->q(s, index_), guts_->qd(s, index_), guts_->frameMotion(s, index_))
-        .total();
+    double w = 0;
+    for (int p : guts_->piecesOf(index_))
+        w += guts_->beam(p)
+                 .model->dissipation(guts_->q(s, p), guts_->qd(s, p), guts_->frameMotion(s, p))
+                 .total();
+    return w;
 }
 SpatialVec Beam::calcMomentumAboutGroundOrigin(const State& s) const {
-    return guts_->momentumInGround(s, index_);
+    SpatialVec h(Vec3(0), Vec3(0));
+    for (int p : guts_->piecesOf(index_))
+        h += guts_->momentumInGround(s, p);
+    return h;
 }
 
 } // namespace flexbeam

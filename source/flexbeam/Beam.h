@@ -30,6 +30,60 @@ public:
     Beam(BeamSubsystem& beams, const SimTK::MobilizedBody& hub, const SimTK::Transform& X_BF,
          const BeamSection& section, const BeamOptions& options);
 
+    /** Adds a beam clamped to a section of another beam, @p parent (a T, a
+    branched structure, a chain of beams): its root frame F is the parent's
+    section frame S at arc length @p station (m, in [0, parent L]; the
+    parent's whole length if it is split) turned by @p R_SF (F in S; the
+    identity continues the parent's axis). F's origin is the deformed
+    centroid of that section and F turns with it (CCM foreshortening and
+    slopes included), exactly: no body, mass, inertia or stiffness is added
+    to the model. The child's load on its root frame enters the parent as a
+    wrench at the section, and both beams are solved in the one exact
+    coupled solve of the subsystem; energies and momenta count each beam
+    once. A child beam has no hub body of its own: getHubBodyIndex() is the
+    body the chain's root beam is clamped to. Throws std::invalid_argument if
+    @p parent belongs to another BeamSubsystem, for a station outside
+    [0, L], floatingFrames > 1 (split the child by clamping pieces to each
+    other) and the errors of the hub constructor. Beams can only be clamped
+    to beams that exist already, so they form trees: a cycle cannot be
+    built. */
+    Beam(BeamSubsystem& beams, const Beam& parent, double station,
+         const SimTK::Rotation& R_SF, const BeamSection& section,
+         const BeamOptions& options);
+
+    /** @name Floating frames (BeamOptions::floatingFrames)
+    A Beam made with floatingFrames = k > 1 is k pieces, piece i + 1
+    clamped to piece i's tip section (the child constructor above). Every
+    output that takes an arc length x in [0, L] addresses the whole beam;
+    the tip outputs (getTipDeflection() and its kin) describe the whole
+    beam's tip section in the first piece's root frame F, exactly (not to
+    second order): deflection and axial displacement are the components of
+    the tip's displacement along y_F and x_F (the axial one includes the
+    shortening of a beam bent by a large angle), the slopes and twist are
+    the angles psi, chi, phi of the tip section's rotation relative to F,
+    R_FS = Rz(psi) Ry(-chi) Rx(phi) (psi = 90 degrees: the tip points along
+    y_F). Unsplit, they are the model's second-order values (w2(L), w2'(L),
+    ...). getQ() and its kin concatenate the pieces' coordinates in piece
+    order; getModel() is the first piece's. */
+    ///@{
+    /** Number of pieces (1 unless split into floating frames). */
+    int getNumPieces() const;
+    /** Piece @p i as a Beam handle of its own (0 <= i < getNumPieces()). */
+    Beam getPiece(int i) const;
+    /** Arc length where piece @p i starts, m. */
+    double getPieceStart(int i) const;
+    /** Undeformed length of the whole beam, m. */
+    double getLength() const;
+    /** Number of generalized coordinates of all pieces. */
+    int getNumCoordinates() const;
+    /** The tip section frame S(L) in the root frame F of the (first piece of
+    the) beam (Stage::Position). */
+    SimTK::Transform findTipSectionInRootFrame(const SimTK::State& state) const;
+    /** Index of the beam this one is clamped to (child constructor), or -1
+    if it is clamped to its hub body. */
+    int getParentIndex() const;
+    ///@}
+
     /** Makes the Simbody body @p body ride on this beam: its frame B follows
     the section frame S at station @p station (m, in [0, L]) with B = S X_SB
     (@p X_SB: B in S). S has its origin at the deformed centroid at the
@@ -96,7 +150,7 @@ public:
     /** X_BF: the root frame F in the hub body frame. */
     const SimTK::Transform& getRootFrameInHub() const;
 
-    /** Generalized deformation coordinates (size getModel().numCoordinates()):
+    /** Generalized deformation coordinates (size getNumCoordinates()):
     the FE DOFs q (m and rad, order in BeamModel.h) or, with modal
     reduction, the modal coordinates eta (q = Phi eta). */
     SimTK::Vector getQ(const SimTK::State& state) const;
@@ -104,7 +158,7 @@ public:
     SimTK::Vector getQDot(const SimTK::State& state) const;
     /** The FE DOFs q = Phi eta (= getQ() without modal reduction). */
     SimTK::Vector getFEDeformation(const SimTK::State& state) const;
-    /** Sets the coordinates getQ() returns (size getModel().numCoordinates()). */
+    /** Sets the coordinates getQ() returns (size getNumCoordinates()). */
     void setQ(SimTK::State& state, const SimTK::Vector& q) const;
     /** Sets their rates. */
     void setQDot(SimTK::State& state, const SimTK::Vector& qd) const;
@@ -190,6 +244,10 @@ public:
     ///@}
 
 private:
+    Beam(BeamSubsystem::Guts* guts, int index) : guts_(guts), index_(index) {}
+    void checkArcLength(const char* caller, double x) const;
+    void setCoordinates(SimTK::State& state, const SimTK::Vector& v, bool rates) const;
+    double pieceStartOf(int piece) const;
     BeamSubsystem::Guts* guts_;
     int index_;
 };

@@ -25,9 +25,11 @@ void checkStation(const char* caller, double x, double L) {
 
 SectionLoads Beam::calcSectionLoads(const SimTK::State& s, double x,
                                     SectionLoadMethod method) const {
-    checkStation("calcSectionLoads", x, getModel().length());
-    const BeamSubsystem::Guts::LoadState l = guts_->loadState(s, index_, "calcSectionLoads");
-    return getModel().sectionLoads(x, l.x, l.xd, l.xdd, l.V, l.A, l.ports, method);
+    checkStation("calcSectionLoads", x, getLength());
+    const auto [p, xl] = guts_->locate(index_, x);
+    const BeamSubsystem::Guts::LoadState l = guts_->loadState(s, p, "calcSectionLoads");
+    return guts_->beam(p).model->sectionLoads(xl, l.x, l.xd, l.xdd, l.V, l.A, l.ports,
+                                              method);
 }
 
 SimTK::SpatialVec Beam::calcRootReaction(const SimTK::State& s) const {
@@ -47,17 +49,22 @@ double Beam::calcFibreStress(const SimTK::State& s, double x,
 
 Beam::StressPeak Beam::calcMaxFibreStress(const SimTK::State& s,
                                           SectionLoadMethod method) const {
-    const BeamSubsystem::Guts::LoadState l =
-        guts_->loadState(s, index_, "calcMaxFibreStress");
-    const BeamModel& m = getModel();
     StressPeak peak;
     peak.stress = -1;
-    for (double x : m.nodes()) {
-        const SectionLoads loads = m.sectionLoads(x, l.x, l.xd, l.xdd, l.V, l.A, l.ports, method);
-        const double sigma = maxFibreStress(loads, m.section().stress, !m.isPlanar());
-        if (sigma > peak.stress) {
-            peak.stress = sigma;
-            peak.station = x;
+    const std::vector<int> pieces = guts_->piecesOf(index_);
+    for (std::size_t i = 0; i < pieces.size(); ++i) {
+        const BeamSubsystem::Guts::LoadState l =
+            guts_->loadState(s, pieces[i], "calcMaxFibreStress");
+        const BeamModel& m = *guts_->beam(pieces[i]).model;
+        const double start = getPieceStart(int(i));
+        for (double x : m.nodes()) {
+            const SectionLoads loads =
+                m.sectionLoads(x, l.x, l.xd, l.xdd, l.V, l.A, l.ports, method);
+            const double sigma = maxFibreStress(loads, m.section().stress, !m.isPlanar());
+            if (sigma > peak.stress) {
+                peak.stress = sigma;
+                peak.station = start + x;
+            }
         }
     }
     return peak;

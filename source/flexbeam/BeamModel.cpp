@@ -40,6 +40,13 @@ void validateAttachedBody(const AttachedBody& b, int j, double L) {
     if (!std::isfinite(b.station) || b.station < 0 || b.station > L)
         detail::rejectInput(name + "station", b.station, "m",
                             "lie in [0, L] with L = " + std::to_string(L) + " m");
+    if (b.massless) {
+        if (b.mass != 0 || !b.massCenter.isZero(0) || !b.inertia.isZero(0))
+            detail::rejectInput(name + "mass", b.mass, "kg",
+                                "be zero, with a zero massCenter and inertia, for a "
+                                "massless port");
+        return;
+    }
     if (!std::isfinite(b.mass) || !(b.mass > 0))
         detail::rejectInput(name + "mass", b.mass, "kg", "be positive and finite");
     if (!b.massCenter.allFinite())
@@ -140,6 +147,11 @@ BeamModel::BeamModel(const BeamSection& section, const BeamOptions& options,
                      std::vector<AttachedBody> bodies)
     : section_(section), options_(options), bodies_(std::move(bodies)) {
     validateBeamInput(section, options);
+    if (options.floatingFrames != 1)
+        detail::rejectInput("BeamOptions.floatingFrames (k) of a BeamModel",
+                            options.floatingFrames, "",
+                            "be 1: a BeamModel is one piece; floating frames are a "
+                            "flexbeam::Beam option (the Beam builds one BeamModel per piece)");
     for (std::size_t j = 0; j < bodies_.size(); ++j)
         validateAttachedBody(bodies_[j], int(j), options.length);
     mesh_ = BeamMesh(

@@ -149,6 +149,12 @@ void validateBeamInput(const BeamSection& s, const BeamOptions& o) {
             rejectInput("sum of BeamOptions.elementLengths", sum, "m",
                         "equal BeamOptions.length = " + std::to_string(o.length) + " m");
     }
+    const int numElementsInUse =
+        o.elementLengths.empty() ? o.numElements : int(o.elementLengths.size());
+    if (o.floatingFrames < 1 || o.floatingFrames > numElementsInUse)
+        rejectInput("BeamOptions.floatingFrames (k)", o.floatingFrames, "",
+                    "lie in [1, " + std::to_string(numElementsInUse) +
+                        "] (at least one frame, at most one per element)");
     requireNonNegative("BeamOptions.tipMass (m_t)", o.tipMass, "kg");
     if (!std::isnan(o.tipMassPosition) &&
         (!std::isfinite(o.tipMassPosition) || !(o.tipMassPosition > 0) ||

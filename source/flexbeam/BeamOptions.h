@@ -186,8 +186,23 @@ struct BeamOptions {
     longer describes the beam (the TLM above its critical spin rate, for
     instance, diverges). */
     double divergenceLimit = std::numeric_limits<double>::quiet_NaN();
-    /** Optional modal reduction (default off: all FE DOFs). */
+    /** Optional modal reduction (default off: all FE DOFs). With
+    floatingFrames > 1 it applies to each piece: numModes modes per piece (or
+    every mode of a piece below cutoffFrequency), of the piece clamped in its
+    own frame with the tip mass and carried bodies it holds. */
     ModalOptions modal;
+    /** Number of floating frames k >= 1 (large deflection; a flexbeam::Beam
+    option, a BeamModel is always one piece). With k > 1 the Beam is split
+    into k pieces, each a beam clamped to the previous piece's tip section
+    in its own frame, which follows that section's exact motion: each
+    piece's second-order field then only has to describe the deformation
+    relative to its own frame, so the kinematic error of the CCM falls as
+    k grows while the mesh stays the same (README, "Large deflection").
+    The elements are dealt out in order, numElements / k to each piece
+    (the first numElements % k pieces get one more); k must not exceed the
+    number of elements. The tip mass goes to the piece that holds its
+    station. */
+    int floatingFrames = 1;
 };
 
 /** Checks @p section and @p options; throws std::invalid_argument naming the

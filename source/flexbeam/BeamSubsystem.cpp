@@ -238,11 +238,17 @@ void BeamSubsystem::Guts::setQ(State& s, int b, const Eigen::VectorXd& v,
 }
 
 Transform BeamSubsystem::Guts::X_GF(const State& s, int b) const {
-    return matter().getMobilizedBody(beams_[b].hub).getBodyTransform(s) * beams_[b].X_BF;
+    const Transform& X_GB = matter().getMobilizedBody(beams_[b].hub).getBodyTransform(s);
+    if (beams_[b].parent < 0)
+        return X_GB * beams_[b].X_BF;
+    const RootKinematics k = rootKinematics(s, b);
+    return Transform(k.R_GF, X_GB.p() + k.p_BF_G);
 }
 
 BeamSubsystem::Guts::RootKinematics BeamSubsystem::Guts::rootKinematics(const State& s,
                                                                         int b) const {
+    if (const int p = beams_[b].parent; p >= 0)
+        return childKinematics(b, rootKinematics(s, p), q(s, p), qd(s, p));
     const MobilizedBody& mb = matter().getMobilizedBody(beams_[b].hub);
     const Transform& X_GB = mb.getBodyTransform(s);
     const SpatialVec& V_GB = mb.getBodyVelocity(s);
@@ -349,7 +355,7 @@ int BeamSubsystem::Guts::realizeSubsystemTopologyImpl(State& s) const {
                                    " is not a body of this system's matter subsystem");
         zOffset_.push_back(nz);
         nz += 2 * r.model->numCoordinates();
-        hubSlot_.push_back(touchedSlot(r.hub));
+        hubSlot_.push_back(r.parent < 0 ? touchedSlot(r.hub) : -1);
         carriedSlot_.emplace_back();
         for (const CarriedRecord& c : r.carried) {
             if (matter().getMobilizedBody(c.body).hasMotion()) {
@@ -438,9 +444,11 @@ int BeamSubsystem::Guts::calcDecorativeGeometryAndAppendImpl(
         const BeamModel& m = *r.model;
         const double L = m.length();
         const double radius = drawnRadius(d, L);
-        const int body = int(r.hub);
+        // A child beam's F moves with its parent's deformation: drawn in Ground.
+        const int body = r.parent < 0 ? int(r.hub) : 0;
+        const Transform X_BF = r.parent < 0 ? r.X_BF : X_GF(s, b);
         if (d.showUndeformedShape)
-            geometry.push_back(DecorativeLine(r.X_BF * Vec3(0), r.X_BF * Vec3(L, 0, 0))
+            geometry.push_back(DecorativeLine(X_BF * Vec3(0), X_BF * Vec3(L, 0, 0))
                                    .setBodyId(body)
                                    .setColor(Vec3(0.55))
                                    .setOpacity(0.6)
@@ -451,7 +459,7 @@ int BeamSubsystem::Guts::calcDecorativeGeometryAndAppendImpl(
         // The drawn point of material point x (deflection magnified).
         auto drawn = [&](double x) {
             const Eigen::Vector3d u = d.magnification * m.displacement(qb, x);
-            return r.X_BF * Vec3(x + u[0], u[1], u[2]);
+            return X_BF * Vec3(x + u[0], u[1], u[2]);
         };
         const double kScale = drawnCurvatureScale(d, L);
         const int samples = std::max(16, 4 * m.numElements());

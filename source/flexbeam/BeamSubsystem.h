@@ -90,6 +90,31 @@ public:
     parents first, so carried bodies on further beams are placed too. */
     void assembleCarriedBodies(SimTK::State& state) const;
 
+    /** What solveStaticEquilibrium() found. */
+    struct StaticSolution {
+        bool converged = false;   ///< the last Newton step was below the tolerance
+        int iterations = 0;       ///< Newton iterations taken
+        double largestStep = 0;   ///< last step, in deflection scales (BeamOptions::deflectionScale)
+        double residual = 0;      ///< largest beam acceleration left, m/s^2 or rad/s^2 (generalized)
+    };
+    /** Static equilibrium of the beams: sets every beam's coordinates in
+    @p state to those at which the beams' accelerations vanish at rest, with
+    every rigid coordinate held as it is, every velocity zero and the
+    carried bodies assembled on their sections, under the loads of the model
+    (gravity, forces on carried bodies, ...). Newton's method on the beams'
+    coordinates, starting from those in @p state, with a finite-difference
+    Jacobian of the exact coupled accelerations and a backtracking line
+    search; converged when the largest step is below @p tolerance deflection
+    scales (BeamOptions::deflectionScale, 1 % of L by default). Rigid
+    coordinates are not solved for: hold the bodies that are not carried
+    (Weld, locks) or accept that they are not in equilibrium. Cost per
+    iteration: one realization per beam coordinate. Throws
+    std::invalid_argument for a tolerance that is not positive or
+    maxIterations < 1, std::runtime_error naming the last step if it does
+    not converge. */
+    StaticSolution solveStaticEquilibrium(SimTK::State& state, double tolerance = 1e-10,
+                                          int maxIterations = 50) const;
+
     /** Number of beams in the subsystem. */
     int getNumBeams() const;
 

@@ -115,6 +115,11 @@ int BeamSubsystem::Guts::carry(int b, const MobilizedBody& body, double station,
     if (MobilizedBody::Free::isInstanceOf(body)) {
         c.planar = false;
     } else if (MobilizedBody::Planar::isInstanceOf(body)) {
+        if (!r.planarChain)
+            rejectCarry("a Planar mobilizer cannot follow a section of a beam clamped to "
+                        "another beam that bends out of its plane, or whose frame turns "
+                        "out of the hub's beam plane; carry the body on "
+                        "MobilizedBody::Free");
         if (!(r.options.outOfPlaneBending == false && r.options.torsion == false))
             rejectCarry("a Planar mobilizer cannot follow a section of a beam that bends "
                         "out of its plane or twists (BeamOptions::outOfPlaneBending or "
@@ -163,17 +168,32 @@ int BeamSubsystem::Guts::carry(int b, const MobilizedBody& body, double station,
                               ? 3.516 * std::sqrt(EI / (rho * L * L * L * L))
                               : stabilizationRate;
 
+    r.carried.push_back(c);
+    try {
+        rebuildModel(b);
+    } catch (...) {
+        r.carried.pop_back();
+        throw;
+    }
+    return int(r.carried.size()) - 1;
+}
+
+void BeamSubsystem::Guts::rebuildModel(int b) {
+    BeamRecord& r = beams_.at(b);
     std::vector<AttachedBody> bodies;
     for (const CarriedRecord& k : r.carried)
         bodies.push_back(attachedBodyOf(k.massProperties, k.station, k.X_SB));
-    bodies.push_back(attachedBodyOf(c.massProperties, station, X_SB));
+    for (int child : r.children) {
+        AttachedBody port;
+        port.station = beams_[child].parentStation;
+        port.massless = true;
+        bodies.push_back(port);
+    }
     auto model =
         std::make_shared<const BeamModel>(r.section, r.options, std::move(bodies));
     r.superseded.push_back(r.model);
     r.model = std::move(model);
-    r.carried.push_back(c);
     invalidateSubsystemTopologyCache();
-    return int(r.carried.size()) - 1;
 }
 
 BeamSubsystem::Guts::Attachment BeamSubsystem::Guts::attachment(const State& s, int b,

@@ -7,6 +7,7 @@
 #include "flexbeam/detail/BeamSubsystemGuts.h"
 
 #include <Eigen/QR>
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -154,24 +155,41 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
         Value<DynamicsCache>::updDowncast(updCacheEntry(s, dynamicsCache_)).upd();
     cache.beams.resize(beams_.size());
     const int T = int(touched_.size());
+    Workspace& ws = cache.work;
     const Eigen::Vector3d g_G = toEigen(gravity_);
     Vector6d G_G = Vector6d::Zero(); // gravity as a spatial acceleration
     G_G.tail<3>() = g_G;
 
     // Unknowns y = (A_T, lambda): the spatial accelerations of the touched
-    // bodies (Ground, at body origins) and the attachment wrenches of the
-    // carried bodies in their directions D_j (W_j = D_j lambda_j, the wrench
-    // the carried body applies to the beam at S_j, F's axes).
-    std::vector<std::vector<int>> lambdaAt(beams_.size());
+    // bodies (Ground, at body origins) and the wrenches on the beams at their
+    // ports in the port's directions D (W = D lambda, F's axes, at S): for a
+    // carried body the attachment wrench the body applies to the beam; for a
+    // child beam (all six directions) the load of the child on its parent.
+    // Rows below the touched bodies' own: a carried body's attachment
+    // condition, or a child beam's balance (its massless root frame passes
+    // its load on to the parent's section).
+    const int nb = numBeams();
+    std::vector<std::vector<int>>& lambdaAt = ws.lambdaAt;
+    lambdaAt.resize(nb);
     int nLambda = 0;
-    for (int b = 0; b < numBeams(); ++b)
+    for (int b = 0; b < nb; ++b) {
+        lambdaAt[b].clear();
         for (const CarriedRecord& c : beams_[b].carried) {
             lambdaAt[b].push_back(6 * T + nLambda);
             nLambda += c.planar ? 3 : 6;
         }
+        for (std::size_t c = 0; c < beams_[b].children.size(); ++c) {
+            lambdaAt[b].push_back(6 * T + nLambda);
+            nLambda += 6;
+        }
+    }
     const int N = 6 * T + nLambda;
-    // Forces on the touched bodies, F_T = Fc + L y; attachment rows G y = g.
-    Workspace& ws = cache.work;
+    // Port directions of beam b's port m.
+    auto directions = [&](int b, int m) {
+        const std::vector<CarriedRecord>& carried = beams_[b].carried;
+        return attachmentDirections(m < int(carried.size()) && carried[m].planar);
+    };
+    // Forces on the touched bodies, F_T = Fc + L y; the other rows G y = g.
     Eigen::VectorXd& Fc = ws.Fc;
     Eigen::MatrixXd& L = ws.L;
     Eigen::MatrixXd& Gatt = ws.Gatt;
@@ -180,47 +198,100 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
     L.setZero(6 * T, N);
     Gatt.setZero(nLambda, N);
     gatt.setZero(nLambda);
+    std::vector<RootKinematics>& kin = ws.kinematics;
+    kin.resize(nb);
 
-    for (int b = 0; b < numBeams(); ++b) {
+    for (int b = 0; b < nb; ++b) {
         const BeamRecord& r = beams_[b];
-        const RootKinematics k = rootKinematics(s, b);
-        const Vec3& w = k.w_G;
-        const Vec3& p_G = k.p_BF_G;
         BeamCache& bc = cache.beams[b];
         const Eigen::VectorXd qb = q(s, b), qdb = qd(s, b);
         if (!qb.allFinite() || !qdb.allFinite()) {
             recordDivergence(describeDivergence(s));
             throw std::runtime_error(divergence_);
         }
+        const int p = r.parent;
+        kin[b] = p < 0 ? rootKinematics(s, b) : childKinematics(b, kin[p], q(s, p), qd(s, p));
+        const RootKinematics& k = kin[b];
         bc.dynamics = r.model->evaluate(qb, qdb, k.V);
         const BeamDynamics& d = bc.dynamics;
-        // A_F = Phi A_B + kappa: the hub body's acceleration moved to F's
-        // origin, in F, effective (minus gravity).
         const Eigen::Matrix3d R_FG = toEigen(k.R_GF).transpose();
-        bc.Phi.setZero();
-        bc.Phi.block<3, 3>(0, 0) = R_FG;
-        bc.Phi.block<3, 3>(3, 0) = -R_FG * crossMatrix(toEigen(p_G));
-        bc.Phi.block<3, 3>(3, 3) = R_FG;
-        bc.kappa.head<3>().setZero();
-        bc.kappa.tail<3>() = R_FG * (toEigen(w % (w % p_G)) - g_G);
-        const int h = 6 * hubSlot_[b];
-        Fc.segment<6>(h) += bc.Phi.transpose() * (d.W0 + d.Lambda * bc.kappa);
-        L.block<6, 6>(h, h) += bc.Phi.transpose() * d.Lambda * bc.Phi;
+        // The effective acceleration of F (in F) as a function of the
+        // unknowns, A_F = G y + h.
+        bc.G.setZero(6, N);
+        if (p < 0) {
+            // The hub body's acceleration moved to F's origin, in F, minus
+            // gravity: A_F = Phi A_B + kappa.
+            const Vec3& w = k.w_G;
+            const Vec3& p_G = k.p_BF_G;
+            bc.Phi.setZero();
+            bc.Phi.block<3, 3>(0, 0) = R_FG;
+            bc.Phi.block<3, 3>(3, 0) = -R_FG * crossMatrix(toEigen(p_G));
+            bc.Phi.block<3, 3>(3, 3) = R_FG;
+            bc.kappa.head<3>().setZero();
+            bc.kappa.tail<3>() = R_FG * (toEigen(w % (w % p_G)) - g_G);
+            bc.G.middleCols<6>(6 * hubSlot_[b]) = bc.Phi;
+            bc.h = bc.kappa;
+        } else {
+            // The parent's section acceleration, turned into F's axes (F's
+            // origin is the section's, so no shift).
+            const BeamCache& pc = cache.beams[p];
+            const int c = int(std::find(beams_[p].children.begin(), beams_[p].children.end(), b) -
+                              beams_[p].children.begin());
+            const int j = childPort(p, c);
+            const PortDynamics& port = pc.dynamics.ports[j];
+            bc.R_FP = R_FG * toEigen(kin[p].R_GF);
+            Matrix6d R6 = Matrix6d::Zero();
+            R6.block<3, 3>(0, 0) = R6.block<3, 3>(3, 3) = bc.R_FP;
+            Eigen::Matrix<double, 6, Eigen::Dynamic> GS = port.P * pc.G;
+            for (int m = 0; m < int(pc.dynamics.ports.size()); ++m) {
+                const Eigen::Matrix<double, 6, Eigen::Dynamic> Dm = directions(p, m);
+                GS.middleCols(lambdaAt[p][m], Dm.cols()) +=
+                    pc.dynamics.C.block<6, 6>(6 * j, 6 * m) * Dm;
+            }
+            bc.G = R6 * GS;
+            bc.h = R6 * (port.a0 + port.P * pc.h);
+            bc.Phi.setZero();
+            bc.Phi.block<3, 3>(0, 0) = bc.Phi.block<3, 3>(3, 3) = R_FG;
+            bc.kappa.setZero();
+        }
+        // The beam's load on its root frame, W_F = (W0 + Lambda h) + Q y.
+        Eigen::Matrix<double, 6, Eigen::Dynamic>& Q = ws.Q;
+        Q = d.Lambda * bc.G;
+        const int np = int(d.ports.size());
+        for (int m = 0; m < np; ++m) {
+            const Eigen::Matrix<double, 6, Eigen::Dynamic> Dm = directions(b, m);
+            Q.middleCols(lambdaAt[b][m], Dm.cols()) += d.ports[m].R * Dm;
+        }
+        const Vector6d Wc = d.W0 + d.Lambda * bc.h;
+        if (p < 0) {
+            const int h = 6 * hubSlot_[b];
+            Fc.segment<6>(h) += bc.Phi.transpose() * Wc;
+            L.middleRows<6>(h) += bc.Phi.transpose() * Q;
+        } else {
+            // Balance of the massless root frame: the wrench on the parent
+            // at its port is the child's load on its root frame, in the
+            // parent's axes: W_port - R6^T W_F = 0.
+            const int c = int(std::find(beams_[p].children.begin(), beams_[p].children.end(), b) -
+                              beams_[p].children.begin());
+            const int col = lambdaAt[p][childPort(p, c)], row = col - 6 * T;
+            Matrix6d R6t = Matrix6d::Zero();
+            R6t.block<3, 3>(0, 0) = R6t.block<3, 3>(3, 3) = bc.R_FP.transpose();
+            Gatt.middleRows<6>(row) -= R6t * Q;
+            Gatt.block<6, 6>(row, col) += Matrix6d::Identity();
+            gatt.segment<6>(row) = R6t * Wc;
+        }
 
         const int nc = int(r.carried.size());
-        bc.portWrench.assign(nc, Vector6d::Zero());
         for (int j = 0; j < nc; ++j) {
             const CarriedRecord& c = r.carried[j];
             const PortDynamics& port = d.ports[j];
-            const Eigen::Matrix<double, 6, Eigen::Dynamic> D =
-                attachmentDirections(c.planar);
+            const Eigen::Matrix<double, 6, Eigen::Dynamic> D = directions(b, j);
             const int dj = int(D.cols()), lj = lambdaAt[b][j];
             const int t = 6 * carriedSlot_[b][j];
             const Attachment att = attachment(s, b, j, k, qb, qdb);
-            // The port wrench reaches the hub through the beam ...
-            L.block(h, lj, 6, dj) += bc.Phi.transpose() * port.R * D;
-            // ... and its reaction acts on the carried body, whose own inertia
-            // (and the beams' gravity on it) is replaced by the beam model's
+            // The port wrench reaches the hub through the beam (Q above);
+            // its reaction acts on the carried body, whose own inertia (and
+            // the beams' gravity on it) is replaced by the beam model's
             // second-order one: the body gets M (A - g) + b back.
             Matrix6d MB;
             Vector6d bB;
@@ -233,10 +304,9 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
             // drift control -2 w_c de - w_c^2 e.
             const int row = lj - 6 * T;
             Gatt.block(row, t, dj, 6) += D.transpose() * att.Psi;
-            Gatt.block(row, h, dj, 6) -= D.transpose() * port.P * bc.Phi;
-            for (int m = 0; m < nc; ++m) {
-                const Eigen::Matrix<double, 6, Eigen::Dynamic> Dm =
-                    attachmentDirections(r.carried[m].planar);
+            Gatt.middleRows(row, dj) -= D.transpose() * port.P * bc.G;
+            for (int m = 0; m < np; ++m) {
+                const Eigen::Matrix<double, 6, Eigen::Dynamic> Dm = directions(b, m);
                 Gatt.block(row, lambdaAt[b][m], dj, Dm.cols()) -=
                     D.transpose() * d.C.block<6, 6>(6 * j, 6 * m) * Dm;
             }
@@ -245,7 +315,7 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
             const double wc = c.stabilizationRate;
             const Vector6d stab = 2 * wc * att.velocityError + wc * wc * att.poseError;
             gatt.segment(row, dj) =
-                D.transpose() * (port.a0 + port.P * bc.kappa + gF - att.kappa - stab);
+                D.transpose() * (port.a0 + port.P * bc.h + gF - att.kappa - stab);
         }
     }
 
@@ -377,12 +447,14 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
     Vector_<SpatialVec>& out = mbs.updRigidBodyForces(s, Stage::Dynamics);
     for (int t = 0; t < T; ++t)
         out[touched_[t]] += toSpatialVec(F.segment<6>(6 * t));
-    for (int b = 0; b < numBeams(); ++b)
-        for (std::size_t j = 0; j < beams_[b].carried.size(); ++j) {
-            const Eigen::Matrix<double, 6, Eigen::Dynamic> D =
-                attachmentDirections(beams_[b].carried[j].planar);
-            cache.beams[b].portWrench[j] = D * y.segment(lambdaAt[b][j], D.cols());
+    for (int b = 0; b < nb; ++b) {
+        const int np = int(cache.beams[b].dynamics.ports.size());
+        cache.beams[b].portWrench.resize(np);
+        for (int m = 0; m < np; ++m) {
+            const Eigen::Matrix<double, 6, Eigen::Dynamic> D = directions(b, m);
+            cache.beams[b].portWrench[m] = D * y.segment(lambdaAt[b][m], D.cols());
         }
+    }
     return 0;
 }
 
@@ -394,10 +466,8 @@ int BeamSubsystem::Guts::realizeSubsystemAccelerationImpl(const State& s) const 
     Vector& zdot = updZDot(s);
     for (int b = 0; b < numBeams(); ++b) {
         const BeamCache& bc = cache.beams[b];
-        const Vector6d A_B =
-            toEigen(matter().getMobilizedBody(beams_[b].hub).getBodyAcceleration(s));
         const Eigen::VectorXd qdd =
-            bc.dynamics.accelerations(bc.Phi * A_B + bc.kappa, bc.portWrench);
+            bc.dynamics.accelerations(rootAcceleration(s, b), bc.portWrench);
         const Eigen::VectorXd v = qd(s, b);
         const int n = int(v.size());
         for (int i = 0; i < n; ++i) {
@@ -406,6 +476,29 @@ int BeamSubsystem::Guts::realizeSubsystemAccelerationImpl(const State& s) const 
         }
     }
     return 0;
+}
+
+Vector6d BeamSubsystem::Guts::rootAcceleration(const State& s, int b) const {
+    const DynamicsCache& cache =
+        Value<DynamicsCache>::downcast(getCacheEntry(s, dynamicsCache_)).get();
+    const BeamCache& bc = cache.beams[b];
+    const int p = beams_[b].parent;
+    if (p < 0)
+        return bc.Phi * toEigen(matter().getMobilizedBody(beams_[b].hub).getBodyAcceleration(s)) +
+               bc.kappa;
+    // The parent's section acceleration with the solved port wrenches.
+    const BeamCache& pc = cache.beams[p];
+    const std::vector<int>& siblings = beams_[p].children;
+    const int j =
+        childPort(p, int(std::find(siblings.begin(), siblings.end(), b) - siblings.begin()));
+    const PortDynamics& port = pc.dynamics.ports[j];
+    Vector6d A_S = port.a0 + port.P * rootAcceleration(s, p);
+    for (std::size_t m = 0; m < pc.portWrench.size(); ++m)
+        A_S += pc.dynamics.C.block<6, 6>(6 * j, 6 * int(m)) * pc.portWrench[m];
+    Vector6d A;
+    A.head<3>() = bc.R_FP * A_S.head<3>();
+    A.tail<3>() = bc.R_FP * A_S.tail<3>();
+    return A;
 }
 
 BeamSubsystem::Guts::LoadState BeamSubsystem::Guts::loadState(const State& s, int b,
@@ -427,9 +520,7 @@ BeamSubsystem::Guts::LoadState BeamSubsystem::Guts::loadState(const State& s, in
     l.x = q(s, b);
     l.xd = qd(s, b);
     l.V = frameMotion(s, b);
-    const Vector6d A_B =
-        toEigen(matter().getMobilizedBody(beams_[b].hub).getBodyAcceleration(s));
-    l.A = bc.Phi * A_B + bc.kappa;
+    l.A = rootAcceleration(s, b);
     l.ports = bc.portWrench;
     l.xdd = bc.dynamics.accelerations(l.A, l.ports);
     l.Phi = bc.Phi;

@@ -11,6 +11,7 @@
 
 #include <Simbody.h>
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace flexbeam {
@@ -30,8 +31,31 @@ public:
         bool planar = false;
     };
     struct BeamRecord {
+        /** The Simbody body the beam (or, for a child beam, the root of its
+        chain of beams) is clamped to. */
         SimTK::MobilizedBodyIndex hub;
+        /** F in the hub frame; for a child beam, the chain root's. */
         SimTK::Transform X_BF;
+        /** A beam clamped to another beam's section (Beam's child
+        constructor): the parent beam's index (always lower than this
+        one's, so beams form a forest), the station on the parent and the
+        child's root frame F in the parent's section frame S (a rotation;
+        F's origin is S's). -1: clamped to the hub body. */
+        int parent = -1;
+        double parentStation = 0;
+        SimTK::Rotation R_SF;
+        /** Every frame from the hub down to this beam's F turns about the
+        root's z_F only and every beam above it is planar: a Planar carried
+        body may then ride on this beam. */
+        bool planarChain = true;
+        /** Beams clamped to this one, in the order of their ports, which
+        follow the carried bodies' in the model's port order. */
+        std::vector<int> children;
+        /** A Beam split into floating frames (BeamOptions::floatingFrames):
+        on its first piece, the beam indices of all pieces in order and the
+        arc length where each starts; empty otherwise. */
+        std::vector<int> pieces;
+        std::vector<double> pieceStart;
         BeamSection section;
         BeamOptions options;
         std::shared_ptr<const BeamModel> model;
@@ -40,16 +64,32 @@ public:
         by Beam::getModel() stay valid. */
         std::vector<std::shared_ptr<const BeamModel>> superseded;
     };
+    /** Kinematics of beam b's root frame F (Stage::Velocity). */
+    struct RootKinematics {
+        SimTK::Rotation R_GF;
+        SimTK::Vec3 p_BF_G; ///< hub origin to F's origin, in Ground (the chain root's hub)
+        SimTK::Vec3 w_G;    ///< F's angular velocity (the hub's for a root beam), in Ground
+        FrameMotion V;      ///< (omega, v) of F, in F
+    };
     /** Per-beam results of the Dynamics stage, reused at Acceleration. */
     struct BeamCache {
         BeamDynamics dynamics;
         Matrix6d Phi; // A_F = Phi * A_B + kappa (F frame <- hub body, Ground)
         Vector6d kappa;
         std::vector<Vector6d> portWrench; // W_j on the beam at its ports (F axes, at S_j)
+        /** A child beam: R_FP, its F's axes from its parent's F axes (the
+        parent's section rotation at the station, then R_SF). */
+        Eigen::Matrix3d R_FP = Eigen::Matrix3d::Identity();
+        /** Row block of the coupled solve: A_F = G y + h (y the unknowns). */
+        Eigen::MatrixXd G;
+        Vector6d h;
     };
     /** Matrices of the coupled solve, kept between realizations so that a
     right-hand side does not allocate them again. */
     struct Workspace {
+        std::vector<std::vector<int>> lambdaAt;
+        std::vector<RootKinematics> kinematics;
+        Eigen::Matrix<double, 6, Eigen::Dynamic> Q;
         Eigen::VectorXd Fc, gatt, A0, rhs, y, F;
         Eigen::MatrixXd L, Gatt, PhiSys, Je, MinvJt, Me, S, work;
         SimTK::Vector udot;
@@ -70,6 +110,25 @@ public:
     }
 
     int addBeam(BeamRecord record);
+    /** Beam's child constructor: validates and adds beam @p record clamped
+    to beam @p parent's section at @p station (its port is appended to the
+    parent's model). Returns the new beam's index. */
+    int addChildBeam(int parent, double station, const SimTK::Rotation& R_SF,
+                     BeamRecord record);
+    /** Beam::Beam with BeamOptions::floatingFrames > 1: the pieces, each
+    clamped to the previous one's tip. Returns the first piece's index. */
+    int addSplitBeam(BeamRecord record);
+    /** Model port index of child beam @p c of beam @p b. */
+    int childPort(int b, int c) const {
+        return int(beams_[b].carried.size()) + c;
+    }
+    /** The pieces of the Beam whose first piece is @p b ({b} if unsplit). */
+    std::vector<int> piecesOf(int b) const {
+        return beams_[b].pieces.empty() ? std::vector<int>{b} : beams_[b].pieces;
+    }
+    /** The piece of Beam @p b holding arc length @p x of the whole beam
+    (the earlier piece at a boundary) and the local station. */
+    std::pair<int, double> locate(int b, double x) const;
     const BeamRecord& beam(int i) const { return beams_.at(i); }
     int numBeams() const { return int(beams_.size()); }
     /** Beam::carry(): validates, rebuilds beam @p b's model with the body's
@@ -93,18 +152,21 @@ public:
         return hasEnabledConstraints(s) ? 1 + 6 * int(touched_.size()) : 1;
     }
 
+    /** Start of beam b's block (x, xd) in this subsystem's z. */
+    int zOffset(int b) const { return zOffset_[b]; }
     // Per-beam state views.
     Eigen::VectorXd q(const SimTK::State& s, int b) const;
     Eigen::VectorXd qd(const SimTK::State& s, int b) const;
     void setQ(SimTK::State& s, int b, const Eigen::VectorXd& q, bool rates) const;
-    /** Kinematics of beam b's root frame F (Stage::Velocity). */
-    struct RootKinematics {
-        SimTK::Rotation R_GF;
-        SimTK::Vec3 p_BF_G; ///< hub origin to F's origin, in Ground
-        SimTK::Vec3 w_G;    ///< hub angular velocity, in Ground
-        FrameMotion V;      ///< (omega, v) of F, in F
-    };
     RootKinematics rootKinematics(const SimTK::State& s, int b) const;
+    /** A child beam's root kinematics from its parent's (@p parent) and the
+    parent's coordinates. */
+    RootKinematics childKinematics(int b, const RootKinematics& parent,
+                                   const Eigen::VectorXd& qp, const Eigen::VectorXd& qdp) const;
+    /** Beam b's effective root acceleration A_F = (alpha, a - g) in F
+    (Stage::Acceleration), from the hub's Simbody acceleration, or for a
+    child beam from its parent's and the solved port wrenches. */
+    Vector6d rootAcceleration(const SimTK::State& s, int b) const;
     FrameMotion frameMotion(const SimTK::State& s, int b) const {
         return rootKinematics(s, b).V;
     }
@@ -193,6 +255,9 @@ private:
         return matter_ ? *matter_ : getMultibodySystem().getMatterSubsystem();
     }
     int touchedSlot(SimTK::MobilizedBodyIndex body) const;
+    /** Rebuilds beam @p b's model with its carried bodies' inertia and its
+    children's massless ports. */
+    void rebuildModel(int b);
 };
 
 } // namespace flexbeam
