@@ -28,6 +28,7 @@ flexbeam_test(test_beam3d_simbody)
 flexbeam_test(test_section_loads)
 flexbeam_test(test_section_loads_simbody)
 flexbeam_test(test_threads)
+flexbeam_test(test_floating_frames)
 
 # The exported CMake package works for a downstream Release build.
 add_test(NAME InstalledPackage.ConsumerBuildsAndRunsInRelease
@@ -54,3 +55,4 @@ if(TARGET docs)
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.cmake)
     set_tests_properties(Docs.EveryPublicDeclarationIsDocumented PROPERTIES TIMEOUT 300)
 endif()
+

@@ -23,3 +23,8 @@ target_link_libraries(beam3d_validation PRIVATE flexbeam::flexbeam Threads::Thre
 # mesh convergence of both methods, cost beside a right-hand side.
 add_executable(loads_validation loads_validation.cpp)
 target_link_libraries(loads_validation PRIVATE flexbeam::flexbeam Threads::Threads)
+
+# Large deflection: floating frames against the exact Euler elastica.
+add_executable(floating_frames_validation floating_frames_validation.cpp)
+target_include_directories(floating_frames_validation PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_link_libraries(floating_frames_validation PRIVATE flexbeam::flexbeam)

@@ -75,12 +75,15 @@ struct Model {
         }
         state = system.realizeTopology();
         for (auto& h : hubs) h.setRate(state, 3.473);
-        for (auto& b : beamList) {
-            const Eigen::VectorXd x = b->getModel().staticTipLoadShape(-0.229);
-            SimTK::Vector v(int(x.size()));
-            for (int i = 0; i < v.size(); ++i) v[i] = x[i];
-            b->setQ(state, v);
-        }
+        for (auto& b : beamList)
+            for (int p = 0; p < b->getNumPieces(); ++p) { // each piece deflected alike
+                const flexbeam::Beam piece = b->getPiece(p);
+                const Eigen::VectorXd x =
+                    piece.getModel().staticTipLoadShape(-0.229 / b->getNumPieces());
+                SimTK::Vector v(int(x.size()));
+                for (int i = 0; i < v.size(); ++i) v[i] = x[i];
+                piece.setQ(state, v);
+            }
         system.realize(state, SimTK::Stage::Acceleration);
     }
     // Invalidate positions (as a new integrator stage would) and realize.
@@ -194,6 +197,14 @@ BENCHMARK_CAPTURE(Feature, full_3d, with([](BeamOptions& o) {
                   }));
 BENCHMARK_CAPTURE(Feature, rayleigh_beam_3d, with([](BeamOptions& o) {
                       o.outOfPlaneBending = o.torsion = o.bendingRotaryInertia = true;
+                  }));
+// Large deflection: the n = 16 beam in 2, 4 floating frames (ccm_base unsplit).
+BENCHMARK_CAPTURE(Feature, floating_frames_k2, with([](BeamOptions& o) { o.floatingFrames = 2; }));
+BENCHMARK_CAPTURE(Feature, floating_frames_k4, with([](BeamOptions& o) { o.floatingFrames = 4; }));
+BENCHMARK_CAPTURE(Feature, floating_frames_k4_modal2, with([](BeamOptions& o) {
+                      o.floatingFrames = 4;
+                      o.modal.enabled = true;
+                      o.modal.numModes = 2;
                   }));
 BENCHMARK_CAPTURE(Feature, full_3d_modal_k6, with([](BeamOptions& o) {
                       o.outOfPlaneBending = o.torsion = o.axialDofs = true;

@@ -17,6 +17,7 @@
 #include "RigidFiniteElements.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -87,6 +88,7 @@ struct ArmRun {
     int n = 0;              // FE elements per link, or RFE spring-damper elements
     int modes = 0;          // flexbeam modal reduction (0: FE)
     double Theta = 1.0;
+    int pieces = 1; // flexbeam floating frames per link (BeamOptions::floatingFrames)
     // Results on the output grid.
     std::vector<double> t, tip1, tip2, elbow;
     double wall = 0, maxAttachment = 0, energyBudget = 0, motionWork = 0;
@@ -130,6 +132,7 @@ void runArm(ArmRun& r, const Arm& a) {
             o.modal.enabled = true;
             o.modal.numModes = r.modes;
         }
+        o.floatingFrames = r.pieces;
         link1 = std::make_unique<Beam>(beams, shoulder, X_HF1, section, o);
         elbowBody = MobilizedBody::Planar(
             shoulder, X_HF1, rigid(a.elbowMass, a.elbowInertia), Transform());
@@ -153,6 +156,7 @@ void runArm(ArmRun& r, const Arm& a) {
             o.modal.enabled = true;
             o.modal.numModes = r.modes;
         }
+        o.floatingFrames = r.pieces;
         link2 = std::make_unique<Beam>(beams, elbowJoint, X_JF2, section, o);
         payload = MobilizedBody::Planar(
             elbowJoint, X_JF2, rigid(a.payloadMass, a.payloadInertia), Transform());
@@ -253,15 +257,32 @@ int main(int argc, char** argv) {
             cl.full ? std::vector<int>{8, 16, 32} : std::vector<int>{4, 8, 16};
         const std::vector<int> ns =
             cl.full ? std::vector<int>{4, 8, 16} : std::vector<int>{4, 8};
-        for (double Theta : {1.0, 0.5}) {
-            const std::string sfx = Theta == 1.0 ? "" : "_half";
+        for (double Theta : {1.0, 0.5, 2.0}) {
+            const std::string sfx = Theta == 1.0 ? "" : Theta == 0.5 ? "_half" : "_double";
             for (int m : ms)
                 runs.push_back({"rfe_m" + std::to_string(m) + sfx, "rfe", m, 0, Theta});
             for (int n : ns)
                 runs.push_back(
                     {"flexbeam_n" + std::to_string(n) + sfx, "flexbeam", n, 0, Theta});
+            if (Theta == 0.5)
+                continue;
+            // Floating frames (large deflection): k pieces per link, FE and
+            // modal pieces (2 modes each).
+            for (int k : {2, 4}) {
+                runs.push_back({"flexbeam_n8_k" + std::to_string(k) + sfx, "flexbeam", 8, 0,
+                                Theta, k});
+                runs.push_back({"flexbeam_n8_k" + std::to_string(k) + "_modal2" + sfx,
+                                "flexbeam", 8, 2, Theta, k});
+            }
         }
         runs.push_back({"flexbeam_n8_modal3", "flexbeam", 8, 3, 1.0});
+        if (const char* only = std::getenv("FLEXBEAM_LINKS_ONLY")) { // debugging one run
+            std::vector<ArmRun> kept;
+            for (const ArmRun& r : runs)
+                if (r.key == only)
+                    kept.push_back(r);
+            runs = kept;
+        }
         // Worker threads, one independent Simbody system per run.
         std::size_t done = 0;
         flexbeam::validation::runParallel(
@@ -272,7 +293,13 @@ int main(int argc, char** argv) {
                 std::fflush(stdout);
             });
         std::map<std::string, const ArmRun*> byKey;
+        std::vector<std::pair<std::string, std::string>> failedSplits;
         for (const ArmRun& r : runs) {
+            if (!r.error.empty() && r.pieces > 1) { // reported, not fatal
+                std::cerr << "links_validation: " << r.key << " FAILED: " << r.error << "\n";
+                failedSplits.emplace_back(r.key, r.error);
+                continue;
+            }
             if (!r.error.empty()) {
                 std::cerr << "links_validation: " << r.key << " failed: " << r.error
                           << "\n";
@@ -294,7 +321,7 @@ int main(int argc, char** argv) {
           << ", " << ms[2] << "], \"extrapolated_from\": [" << ms[1] << ", " << ms[2]
           << "]},\n";
         bool firstCase = true;
-        for (const std::string sfx : {"", "_half"}) {
+        for (const std::string sfx : {"", "_half", "_double"}) {
             const std::string m0 = std::to_string(ms[0]), m1 = std::to_string(ms[1]),
                               m2 = std::to_string(ms[2]);
             const ArmRun &coarse = *byKey.at("rfe_m" + m0 + sfx),
@@ -313,7 +340,7 @@ int main(int argc, char** argv) {
                 return std::log2(rms(a, b) / rms(b, c));
             };
             j << (firstCase ? "" : ",\n") << "  \""
-              << (sfx.empty() ? "theta1" : "theta0.5")
+              << (sfx.empty() ? "theta1" : sfx == "_half" ? "theta0.5" : "theta2")
               << "\": {\n    \"theta_rad\": " << coarse.Theta << ",\n";
             firstCase = false;
             j << "    \"rfe_observed_order\": {\"tip1\": "
@@ -327,10 +354,11 @@ int main(int argc, char** argv) {
             j << "    \"runs\": {";
             bool first = true;
             for (const ArmRun& r : runs) {
-                if (r.Theta != coarse.Theta)
+                if (r.Theta != coarse.Theta || !r.error.empty())
                     continue;
                 j << (first ? "" : ",") << "\n      \"" << r.key << "\": {\"model\": \""
                   << r.model << "\", \"n\": " << r.n << ", \"modes\": " << r.modes
+                  << ", \"pieces\": " << r.pieces
                   << ", \"rms_tip1_m\": " << num(rms(r.tip1, ext.tip1))
                   << ", \"rms_tip2_m\": " << num(rms(r.tip2, ext.tip2))
                   << ", \"rms_elbow_rad\": " << num(rms(r.elbow, ext.elbow))
@@ -353,7 +381,7 @@ int main(int argc, char** argv) {
             std::printf("  %-22s %12s %12s %12s %8s\n", "model", "rms tip1 [m]",
                         "rms tip2 [m]", "rms elbow", "wall [s]");
             for (const ArmRun& r : runs)
-                if (r.Theta == coarse.Theta)
+                if (r.Theta == coarse.Theta && r.error.empty())
                     std::printf("  %-22s %12.3e %12.3e %12.3e %8.2f\n", r.key.c_str(),
                                 rms(r.tip1, ext.tip1), rms(r.tip2, ext.tip2),
                                 rms(r.elbow, ext.elbow), r.wall);
@@ -362,7 +390,15 @@ int main(int argc, char** argv) {
                 "max attachment error %.2e m\n",
                 fb.energyBudget, fb.motionWork, fb.maxAttachment);
         }
-        j << "\n}\n";
+        j << ",\n  \"failed_runs\": {";
+        for (std::size_t i = 0; i < failedSplits.size(); ++i) {
+            std::string msg = failedSplits[i].second;
+            for (char& c : msg)
+                if (c == '"' || c == '\n' || c == '\\')
+                    c = ' ';
+            j << (i ? ", " : "") << "\"" << failedSplits[i].first << "\": \"" << msg << "\"";
+        }
+        j << "}\n}\n";
         return 0;
     } catch (const std::exception& e) {
         std::cerr << "links_validation: " << e.what() << "\n";

@@ -130,6 +130,12 @@ def main():
                 "carried_ns": {f"carrier{c}_modes{m}": v for (c, m), v in carried.items()},
                 "carried_over_tip_mass": carried_ratio,
                 "three_flexible_links_ns": three_links},
+        # Large deflection: the n = 16 beam in k floating frames over the
+        # same beam unsplit, side by side (target <= 2 for k = 4).
+        "floating_frames": {f"{k}_over_unsplit_n16": features[f"floating_frames_{k}"] /
+                            features["ccm_base"]
+                            for k in ("k2", "k4", "k4_modal2")
+                            if f"floating_frames_{k}" in features and "ccm_base" in features},
         "frontier": frontier,
         "reference": runs["reference"],
         "spin_sweep": {"tlm_critical_rad_s": tlm_critical,

@@ -4,6 +4,8 @@
 #   1. reproduces section 4 of Yang, Hong & Yu (2003)      -> report.md, summary.json
 #   2. validates flexible links (Beam::carry()) against a rigid-finite-element
 #      chain and runs the flexible slider-crank           -> report.md, summary.json "links"
+#      and floating frames (large deflection) against the elastica and the
+#      chain at large amplitude                           -> summary.json "floating_frames"
 #   3. validates 3-D beams: rotating cantilever frequencies (Wright et al. 1982),
 #      hub radius and tip mass, propeller moment, spin-up droop
 #                                                          -> report.md, summary.json "beam3d"
@@ -36,7 +38,7 @@ done
 bash "$root/.ci/install-deps.sh"
 jobs="$(nproc 2>/dev/null || echo 2)"
 cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release
-cmake --build "$root/build" -j "$jobs" --target paper_validation links_validation \
+cmake --build "$root/build" -j "$jobs" --target paper_validation links_validation floating_frames_validation \
     beam3d_validation loads_validation flexible_slider_crank bench_rhs performance
 out="$root/build/validation"
 mkdir -p "$out"
@@ -92,12 +94,14 @@ begin 0 "paper validation (Examples 4.1 and 4.2)"
 checked paper_validation
 "$py" "$root/validation/make_figures.py" "$out"
 
-begin 1 "flexible links (two-link arm vs rigid-finite-element chains, slider-crank)"
+begin 1 "flexible links and floating frames (arm vs rigid-finite-element chains, elastica, slider-crank)"
 mkdir -p "$out/data"
 "$root/build/examples/flexible_slider_crank" --csv "$out/data/slider_crank.csv" > "$out/slider_crank.txt"
 tail -n 2 "$out/slider_crank.txt"
 "$root/build/validation/links_validation" --out "$out" "${full[@]}"
 "$py" "$root/validation/make_links.py" "$out"
+checked floating_frames_validation
+"$py" "$root/validation/make_floating_frames.py" "$out"
 
 begin 2 "3-D beams (rotating cantilever vs Wright et al., propeller moment, droop)"
 checked beam3d_validation

@@ -59,7 +59,7 @@ Beam::Beam(BeamSubsystem& beams, const Beam& parent, double station,
             std::to_string(options.floatingFrames) +
             " (split it by clamping pieces to each other's tips)");
     validateBeamInput(section, options);
-    const auto [piece, local] = guts_->locate(parent.index_, station);
+    const auto [piece, local] = parent.locate(station);
     BeamSubsystem::Guts::BeamRecord record;
     record.section = section;
     record.options = options;
@@ -71,10 +71,10 @@ int Beam::carry(const MobilizedBody& body, double station, const Transform& X_SB
                 double stabilizationRate) {
     if (!(station >= 0 && station <= getLength()))
         return guts_->carry(index_, body, station, X_SB, stabilizationRate); // its message
-    const auto [piece, local] = guts_->locate(index_, station);
+    const auto [piece, local] = locate(station);
     const int k = guts_->carry(piece, body, local, X_SB, stabilizationRate);
     int before = 0;
-    for (int p : guts_->piecesOf(index_)) {
+    for (int p : pieces()) {
         if (p == piece)
             break;
         before += int(guts_->beam(p).carried.size());
@@ -85,8 +85,9 @@ int Beam::carry(const MobilizedBody& body, double station, const Transform& X_SB
 namespace {
 // The piece and local index of carried body k of a (split) beam; piece -1 if
 // there is no such body.
-std::pair<int, int> carriedPiece(const BeamSubsystem::Guts& g, int beam, int k) {
-    for (int p : g.piecesOf(beam)) {
+std::pair<int, int> carriedPiece(const BeamSubsystem::Guts& g, const std::vector<int>& pieces,
+                                 int k) {
+    for (int p : pieces) {
         const int n = int(g.beam(p).carried.size());
         if (k >= 0 && k < n)
             return {p, k};
@@ -98,13 +99,13 @@ std::pair<int, int> carriedPiece(const BeamSubsystem::Guts& g, int beam, int k) 
 
 int Beam::getNumCarriedBodies() const {
     int n = 0;
-    for (int p : guts_->piecesOf(index_))
+    for (int p : pieces())
         n += int(guts_->beam(p).carried.size());
     return n;
 }
 
 MobilizedBodyIndex Beam::getCarriedBodyIndex(int k) const {
-    const auto [p, j] = carriedPiece(*guts_, index_, k);
+    const auto [p, j] = carriedPiece(*guts_, pieces(), k);
     if (p < 0)
         throw std::out_of_range("flexbeam::Beam::getCarriedBodyIndex: carried body " +
                                 std::to_string(k) + " does not exist");
@@ -112,7 +113,7 @@ MobilizedBodyIndex Beam::getCarriedBodyIndex(int k) const {
 }
 
 double Beam::getCarriedBodyStation(int k) const {
-    const auto [p, j] = carriedPiece(*guts_, index_, k);
+    const auto [p, j] = carriedPiece(*guts_, pieces(), k);
     if (p < 0)
         throw std::out_of_range("flexbeam::Beam::getCarriedBodyStation: carried body " +
                                 std::to_string(k) + " does not exist");
@@ -120,7 +121,7 @@ double Beam::getCarriedBodyStation(int k) const {
 }
 
 Beam::AttachmentError Beam::calcAttachmentError(const State& s, int k) const {
-    const auto [p, j] = carriedPiece(*guts_, index_, k);
+    const auto [p, j] = carriedPiece(*guts_, pieces(), k);
     if (p < 0)
         throw std::invalid_argument("flexbeam::Beam::calcAttachmentError: carried body " +
                                     std::to_string(k) + " does not exist (the beam carries " +
@@ -144,7 +145,7 @@ void Beam::checkArcLength(const char* caller, double x) const {
 
 SimTK::Transform Beam::findSectionTransformInGround(const State& s, double x) const {
     checkArcLength("findSectionTransformInGround", x);
-    const auto [p, xl] = guts_->locate(index_, x);
+    const auto [p, xl] = locate(x);
     const BeamModel& m = *guts_->beam(p).model;
     const Eigen::VectorXd q = m.toFE(guts_->q(s, p));
     const Eigen::Vector3d u = m.displacement(q, xl);
@@ -156,22 +157,30 @@ const BeamModel& Beam::getModel() const { return *guts_->beam(index_).model; }
 MobilizedBodyIndex Beam::getHubBodyIndex() const { return guts_->beam(index_).hub; }
 const Transform& Beam::getRootFrameInHub() const { return guts_->beam(index_).X_BF; }
 
-int Beam::getNumPieces() const { return int(guts_->piecesOf(index_).size()); }
+int Beam::getNumPieces() const { return int(pieces().size()); }
 Beam Beam::getPiece(int i) const {
-    const std::vector<int> pieces = guts_->piecesOf(index_);
-    if (i < 0 || i >= int(pieces.size()))
+    const std::vector<int> all = pieces();
+    if (i < 0 || i >= int(all.size()))
         throw std::out_of_range("flexbeam::Beam::getPiece: piece " + std::to_string(i) +
                                 " does not exist (the beam has " +
-                                std::to_string(pieces.size()) + ")");
-    return Beam(guts_, pieces[i]);
+                                std::to_string(all.size()) + ")");
+    return Beam(guts_, all[i], true);
 }
 double Beam::getPieceStart(int i) const {
     getPiece(i); // range check
     const BeamSubsystem::Guts::BeamRecord& r = guts_->beam(index_);
-    return r.pieceStart.empty() ? 0.0 : r.pieceStart[i];
+    return single_ || r.pieceStart.empty() ? 0.0 : r.pieceStart[i];
+}
+std::vector<int> Beam::pieces() const {
+    return single_ ? std::vector<int>{index_} : guts_->piecesOf(index_);
+}
+std::pair<int, double> Beam::locate(double x) const {
+    return single_ ? std::pair<int, double>{index_, x} : guts_->locate(index_, x);
 }
 double Beam::pieceStartOf(int piece) const {
     const BeamSubsystem::Guts::BeamRecord& r = guts_->beam(index_);
+    if (single_)
+        return 0;
     for (std::size_t i = 0; i < r.pieces.size(); ++i)
         if (r.pieces[i] == piece)
             return r.pieceStart[i];
@@ -179,13 +188,13 @@ double Beam::pieceStartOf(int piece) const {
 }
 double Beam::getLength() const {
     double L = 0;
-    for (int p : guts_->piecesOf(index_))
+    for (int p : pieces())
         L += guts_->beam(p).options.length;
     return L;
 }
 int Beam::getNumCoordinates() const {
     int n = 0;
-    for (int p : guts_->piecesOf(index_))
+    for (int p : pieces())
         n += guts_->beam(p).model->numCoordinates();
     return n;
 }
@@ -194,10 +203,10 @@ int Beam::getParentIndex() const { return guts_->beam(index_).parent; }
 namespace {
 // Concatenates f(piece) over the pieces of beam b.
 template <class F>
-Eigen::VectorXd concatenated(const BeamSubsystem::Guts& g, int b, F f) {
+Eigen::VectorXd concatenated(const std::vector<int>& pieces, F f) {
     std::vector<Eigen::VectorXd> parts;
     int n = 0;
-    for (int p : g.piecesOf(b)) {
+    for (int p : pieces) {
         parts.push_back(f(p));
         n += int(parts.back().size());
     }
@@ -212,10 +221,10 @@ Eigen::VectorXd concatenated(const BeamSubsystem::Guts& g, int b, F f) {
 } // namespace
 
 Vector Beam::getQ(const State& s) const {
-    return toSimTK(concatenated(*guts_, index_, [&](int p) { return guts_->q(s, p); }));
+    return toSimTK(concatenated(pieces(), [&](int p) { return guts_->q(s, p); }));
 }
 Vector Beam::getQDot(const State& s) const {
-    return toSimTK(concatenated(*guts_, index_, [&](int p) { return guts_->qd(s, p); }));
+    return toSimTK(concatenated(pieces(), [&](int p) { return guts_->qd(s, p); }));
 }
 void Beam::setCoordinates(State& s, const Vector& v, bool rates) const {
     const Eigen::VectorXd all = toEigen(v);
@@ -230,7 +239,7 @@ void Beam::setCoordinates(State& s, const Vector& v, bool rates) const {
                                     std::to_string(all.size()));
     }
     int at = 0;
-    for (int p : guts_->piecesOf(index_)) {
+    for (int p : pieces()) {
         const int n = guts_->beam(p).model->numCoordinates();
         guts_->setQ(s, p, all.segment(at, n), rates);
         at += n;
@@ -240,7 +249,7 @@ void Beam::setQ(State& s, const Vector& q) const { setCoordinates(s, q, false); 
 void Beam::setQDot(State& s, const Vector& qd) const { setCoordinates(s, qd, true); }
 
 Vector Beam::getFEDeformation(const State& s) const {
-    return toSimTK(concatenated(*guts_, index_, [&](int p) {
+    return toSimTK(concatenated(pieces(), [&](int p) {
         return guts_->beam(p).model->toFE(guts_->q(s, p));
     }));
 }
@@ -299,7 +308,7 @@ Vec3 Beam::getDisplacement(const State& s, double x) const {
 
 Vec3 Beam::findPointLocationInGround(const State& s, double x) const {
     checkArcLength("findPointLocationInGround", x);
-    const auto [p, xl] = guts_->locate(index_, x);
+    const auto [p, xl] = locate(x);
     const BeamModel& m = *guts_->beam(p).model;
     const Eigen::Vector3d u = m.displacement(m.toFE(guts_->q(s, p)), xl);
     return guts_->X_GF(s, p) * Vec3(xl + u[0], u[1], u[2]);
@@ -311,26 +320,26 @@ FrameMotion Beam::calcRootFrameMotion(const State& s) const {
 
 double Beam::calcKineticEnergy(const State& s) const {
     double e = 0;
-    for (int p : guts_->piecesOf(index_))
+    for (int p : pieces())
         e += guts_->beam(p).model->kineticEnergy(guts_->q(s, p), guts_->qd(s, p),
                                                   guts_->frameMotion(s, p));
     return e;
 }
 double Beam::calcStrainEnergy(const State& s) const {
     double e = 0;
-    for (int p : guts_->piecesOf(index_))
+    for (int p : pieces())
         e += guts_->beam(p).model->strainEnergy(guts_->q(s, p));
     return e;
 }
 double Beam::calcGravityPotentialEnergy(const State& s) const {
     double e = 0;
-    for (int p : guts_->piecesOf(index_))
+    for (int p : pieces())
         e += guts_->gravityPotential(s, p);
     return e;
 }
 double Beam::calcDissipatedPower(const State& s) const {
     double w = 0;
-    for (int p : guts_->piecesOf(index_))
+    for (int p : pieces())
         w += guts_->beam(p)
                  .model->dissipation(guts_->q(s, p), guts_->qd(s, p), guts_->frameMotion(s, p))
                  .total();
@@ -338,7 +347,7 @@ double Beam::calcDissipatedPower(const State& s) const {
 }
 SpatialVec Beam::calcMomentumAboutGroundOrigin(const State& s) const {
     SpatialVec h(Vec3(0), Vec3(0));
-    for (int p : guts_->piecesOf(index_))
+    for (int p : pieces())
         h += guts_->momentumInGround(s, p);
     return h;
 }

@@ -8,6 +8,8 @@ Beam: a handle to one flexible beam of a BeamSubsystem. */
 
 #include <Simbody.h>
 #include <limits>
+#include <utility>
+#include <vector>
 
 namespace flexbeam {
 
@@ -244,12 +246,19 @@ public:
     ///@}
 
 private:
-    Beam(BeamSubsystem::Guts* guts, int index) : guts_(guts), index_(index) {}
+    Beam(BeamSubsystem::Guts* guts, int index, bool single)
+        : guts_(guts), index_(index), single_(single) {}
+    /** The subsystem's beams this handle addresses, in piece order. */
+    std::vector<int> pieces() const;
+    /** The piece holding arc length x and the station on it. */
+    std::pair<int, double> locate(double x) const;
     void checkArcLength(const char* caller, double x) const;
     void setCoordinates(SimTK::State& state, const SimTK::Vector& v, bool rates) const;
     double pieceStartOf(int piece) const;
     BeamSubsystem::Guts* guts_;
     int index_;
+    /** A handle to one piece of a split beam (getPiece()). */
+    bool single_ = false;
 };
 
 } // namespace flexbeam

@@ -26,7 +26,7 @@ void checkStation(const char* caller, double x, double L) {
 SectionLoads Beam::calcSectionLoads(const SimTK::State& s, double x,
                                     SectionLoadMethod method) const {
     checkStation("calcSectionLoads", x, getLength());
-    const auto [p, xl] = guts_->locate(index_, x);
+    const auto [p, xl] = locate(x);
     const BeamSubsystem::Guts::LoadState l = guts_->loadState(s, p, "calcSectionLoads");
     return guts_->beam(p).model->sectionLoads(xl, l.x, l.xd, l.xdd, l.V, l.A, l.ports,
                                               method);
@@ -51,11 +51,11 @@ Beam::StressPeak Beam::calcMaxFibreStress(const SimTK::State& s,
                                           SectionLoadMethod method) const {
     StressPeak peak;
     peak.stress = -1;
-    const std::vector<int> pieces = guts_->piecesOf(index_);
-    for (std::size_t i = 0; i < pieces.size(); ++i) {
+    const std::vector<int> all = pieces();
+    for (std::size_t i = 0; i < all.size(); ++i) {
         const BeamSubsystem::Guts::LoadState l =
-            guts_->loadState(s, pieces[i], "calcMaxFibreStress");
-        const BeamModel& m = *guts_->beam(pieces[i]).model;
+            guts_->loadState(s, all[i], "calcMaxFibreStress");
+        const BeamModel& m = *guts_->beam(all[i]).model;
         const double start = getPieceStart(int(i));
         for (double x : m.nodes()) {
             const SectionLoads loads =

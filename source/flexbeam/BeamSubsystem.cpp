@@ -238,11 +238,16 @@ void BeamSubsystem::Guts::setQ(State& s, int b, const Eigen::VectorXd& v,
 }
 
 Transform BeamSubsystem::Guts::X_GF(const State& s, int b) const {
-    const Transform& X_GB = matter().getMobilizedBody(beams_[b].hub).getBodyTransform(s);
-    if (beams_[b].parent < 0)
-        return X_GB * beams_[b].X_BF;
-    const RootKinematics k = rootKinematics(s, b);
-    return Transform(k.R_GF, X_GB.p() + k.p_BF_G);
+    const BeamRecord& r = beams_[b];
+    if (r.parent < 0)
+        return matter().getMobilizedBody(r.hub).getBodyTransform(s) * r.X_BF;
+    // The parent's section frame at the station (positions only: Stage::Position).
+    const BeamModel& pm = *beams_[r.parent].model;
+    const Eigen::VectorXd qp = pm.toFE(q(s, r.parent));
+    const Eigen::Vector3d u = pm.displacement(qp, r.parentStation);
+    const SimTK::Rotation R_PS(toSimTKMat33(pm.sectionRotation(qp, r.parentStation)));
+    return X_GF(s, r.parent) *
+           Transform(R_PS * r.R_SF, Vec3(r.parentStation + u[0], u[1], u[2]));
 }
 
 BeamSubsystem::Guts::RootKinematics BeamSubsystem::Guts::rootKinematics(const State& s,
