@@ -31,6 +31,18 @@ inline BeamSection example1Section() {
     return s;
 }
 
+// Example 4.1's strip as a 3-D blade: out-of-plane bending, torsion and
+// section inertias (test_beam3d_simbody, test_floating_frames).
+inline BeamSection bladeSection() {
+    BeamSection s = example1Section();
+    s.outOfPlaneBendingStiffness = 3.2;
+    s.torsionalStiffness = 1.5;
+    s.polarInertiaPerLength = 4e-5;
+    s.rotaryInertiaY = 1e-5;
+    s.rotaryInertiaZ = 3e-5;
+    return s;
+}
+
 // Total energy of a model with beams: rigid kinetic + beam kinetic +
 // potential (the beams' strain and gravity energy is in the system's).
 inline double totalEnergy(const SimTK::MultibodySystem& system, const BeamSubsystem& beams,

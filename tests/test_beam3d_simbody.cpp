@@ -25,15 +25,7 @@ using SimTK::Vec3;
 
 namespace {
 
-BeamSection bladeSection() {
-    BeamSection s = test::example1Section();
-    s.outOfPlaneBendingStiffness = 3.2;
-    s.torsionalStiffness = 1.5;
-    s.polarInertiaPerLength = 4e-5;
-    s.rotaryInertiaY = 1e-5;
-    s.rotaryInertiaZ = 3e-5;
-    return s;
-}
+using test::bladeSection;
 
 BeamOptions bladeOptions(double length, bool rayleigh) {
     BeamOptions o;

@@ -194,15 +194,7 @@ TEST(FloatingFrames, CarriedTipBodyOnTheLastPiece) {
 
 namespace {
 
-BeamSection bladeSection() {
-    BeamSection s = test::example1Section();
-    s.outOfPlaneBendingStiffness = 3.2;
-    s.torsionalStiffness = 1.5;
-    s.polarInertiaPerLength = 4e-5;
-    s.rotaryInertiaY = 1e-5;
-    s.rotaryInertiaZ = 3e-5;
-    return s;
-}
+using test::bladeSection;
 
 // A free-floating bus tumbling in 3-D with a 3-D beam split into 3 floating
 // frames, released from a skew deformation.
@@ -253,6 +245,38 @@ struct SplitBus {
 
 } // namespace
 
+namespace {
+
+// Largest changes of the total energy, the angular and the linear momentum
+// (norms of the changes of the vectors, or of H_z alone with zOnly) over
+// @p steps outputs every @p dt, and the largest |f| of an output f.
+struct Drift {
+    double energy = 0, angular = 0, linear = 0, output = 0;
+    double E0 = 0;
+    SimTK::SpatialVec H0;
+};
+Drift trackConservation(const SimTK::MultibodySystem& system,
+                        const SimTK::SimbodyMatterSubsystem& matter, const BeamSubsystem& beams,
+                        SimTK::TimeStepper& ts, int steps, double dt, bool zOnly,
+                        const std::function<double(const State&)>& output) {
+    Drift d;
+    d.E0 = test::totalEnergy(system, beams, ts.getState());
+    d.H0 = test::totalMomentum(matter, beams, ts.getState());
+    for (int k = 1; k <= steps; ++k) {
+        ts.stepTo(dt * k);
+        const State& e = ts.getState();
+        d.energy = std::max(d.energy, std::abs(test::totalEnergy(system, beams, e) - d.E0));
+        const SimTK::SpatialVec H = test::totalMomentum(matter, beams, e);
+        d.angular = std::max(d.angular, zOnly ? std::abs(H[0][2] - d.H0[0][2])
+                                              : (H[0] - d.H0[0]).norm());
+        d.linear = std::max(d.linear, (H[1] - d.H0[1]).norm());
+        d.output = std::max(d.output, std::abs(output(e)));
+    }
+    return d;
+}
+
+} // namespace
+
 TEST(FloatingFrames, TumblingSplit3DBeamConservesEnergyAndAllSixMomenta) {
     SplitBus m(false);
     ASSERT_EQ(m.beam->getNumPieces(), 3);
@@ -261,25 +285,15 @@ TEST(FloatingFrames, TumblingSplit3DBeamConservesEnergyAndAllSixMomenta) {
     integ.setAccuracy(1e-9);
     SimTK::TimeStepper ts(m.system, integ);
     ts.initialize(s);
-    const double E0 = test::totalEnergy(m.system, m.beams, ts.getState());
-    const SimTK::SpatialVec H0 = test::totalMomentum(m.matter, m.beams, ts.getState());
-    double dE = 0, dH = 0, dP = 0, tipTwist = 0;
-    for (int k = 1; k <= 50; ++k) {
-        ts.stepTo(0.01 * k);
-        const State& e = ts.getState();
-        dE = std::max(dE, std::abs(test::totalEnergy(m.system, m.beams, e) - E0));
-        const SimTK::SpatialVec H = test::totalMomentum(m.matter, m.beams, e);
-        dH = std::max(dH, (H[0] - H0[0]).norm());
-        dP = std::max(dP, (H[1] - H0[1]).norm());
-        tipTwist = std::max(tipTwist, std::abs(m.beam->getTipTwist(e)));
-    }
+    const Drift d = trackConservation(m.system, m.matter, m.beams, ts, 50, 0.01, false,
+                                      [&](const State& e) { return m.beam->getTipTwist(e); });
     std::printf("energy %.3e J (E0 %.3e), angular %.3e (|H0| %.3e), linear %.3e (|P0| %.3e), "
                 "max tip twist %.2e rad\n",
-                dE, E0, dH, H0[0].norm(), dP, H0[1].norm(), tipTwist);
-    EXPECT_GT(tipTwist, 1e-4); // the 3-D families move
-    EXPECT_LT(dE, 1e-7 * E0);
-    EXPECT_LT(dH, 1e-7 * H0[0].norm());
-    EXPECT_LT(dP, 1e-7 * H0[1].norm());
+                d.energy, d.E0, d.angular, d.H0[0].norm(), d.linear, d.H0[1].norm(), d.output);
+    EXPECT_GT(d.output, 1e-4); // the 3-D families move
+    EXPECT_LT(d.energy, 1e-7 * d.E0);
+    EXPECT_LT(d.angular, 1e-7 * d.H0[0].norm());
+    EXPECT_LT(d.linear, 1e-7 * d.H0[1].norm());
 }
 
 TEST(FloatingFrames, DampedSplit3DBeamClosesItsEnergyBudget) {
@@ -356,24 +370,14 @@ TEST(ChildBeams, BranchedStructureConservesEnergyAndMomentum) {
     integ.setAccuracy(1e-9);
     SimTK::TimeStepper ts(m.system, integ);
     ts.initialize(s);
-    const double E0 = test::totalEnergy(m.system, m.beams, ts.getState());
-    const SimTK::SpatialVec H0 = test::totalMomentum(m.matter, m.beams, ts.getState());
-    double dE = 0, dH = 0, dP = 0, branchTip = 0;
-    for (int k = 1; k <= 100; ++k) {
-        ts.stepTo(0.01 * k);
-        const State& e = ts.getState();
-        dE = std::max(dE, std::abs(test::totalEnergy(m.system, m.beams, e) - E0));
-        const SimTK::SpatialVec H = test::totalMomentum(m.matter, m.beams, e);
-        dH = std::max(dH, std::abs(H[0][2] - H0[0][2]));
-        dP = std::max(dP, (H[1] - H0[1]).norm());
-        branchTip = std::max(branchTip, std::abs(m.branch->getTipDeflection(e)));
-    }
+    const Drift d = trackConservation(m.system, m.matter, m.beams, ts, 100, 0.01, true,
+                                      [&](const State& e) { return m.branch->getTipDeflection(e); });
     std::printf("T: energy %.3e of %.3e J, H_z %.3e of %.3e, P %.3e of %.3e, branch tip %.3e m\n",
-                dE, E0, dH, H0[0][2], dP, H0[1].norm(), branchTip);
-    EXPECT_GT(branchTip, 0.01);
-    EXPECT_LT(dE, 1e-7 * E0);
-    EXPECT_LT(dH, 1e-7 * std::abs(H0[0][2]));
-    EXPECT_LT(dP, 1e-7 * H0[1].norm());
+                d.energy, d.E0, d.angular, d.H0[0][2], d.linear, d.H0[1].norm(), d.output);
+    EXPECT_GT(d.output, 0.01);
+    EXPECT_LT(d.energy, 1e-7 * d.E0);
+    EXPECT_LT(d.angular, 1e-7 * std::abs(d.H0[0][2]));
+    EXPECT_LT(d.linear, 1e-7 * d.H0[1].norm());
     // The branch's root is the main beam's section at mid-span, exactly.
     const State& e = ts.getState();
     m.system.realize(e, SimTK::Stage::Position);
@@ -463,6 +467,11 @@ TEST(FloatingFramesBadInput, EachRuleHasItsMessage) {
     m.system.realize(s, SimTK::Stage::Position);
     expectThrow([&] { whole.getDisplacement(s, 1.2); }, "x must lie in [0, L] = [0, 1.0");
     EXPECT_NO_THROW(whole.getDisplacement(s, 0.8));
+    MobilizedBody::Free rider(m.matter.Ground(), Transform(),
+                              SimTK::Body::Rigid(SimTK::MassProperties(0.1, Vec3(0), SimTK::Inertia(1e-3))),
+                              Transform());
+    expectThrow([&] { whole.carry(rider, 1.1); },
+                "station must lie in [0, L] with L = 1 m (the whole beam), got 1.1 m");
     // A massless port must have no inertia.
     AttachedBody port;
     port.station = 0.5;

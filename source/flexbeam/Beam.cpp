@@ -3,6 +3,7 @@
 #include "flexbeam/SimbodyEigen.h"
 #include "flexbeam/detail/BeamSubsystemGuts.h"
 
+#include <sstream>
 #include <stdexcept>
 
 // No 'using namespace SimTK' (its catch-all operator templates collide with
@@ -69,8 +70,15 @@ Beam::Beam(BeamSubsystem& beams, const Beam& parent, double station,
 
 int Beam::carry(const MobilizedBody& body, double station, const Transform& X_SB,
                 double stabilizationRate) {
-    if (!(station >= 0 && station <= getLength()))
-        return guts_->carry(index_, body, station, X_SB, stabilizationRate); // its message
+    if (getNumPieces() == 1) // the subsystem's checks and messages
+        return guts_->carry(index_, body, station, X_SB, stabilizationRate);
+    if (!(station >= 0 && station <= getLength())) {
+        std::ostringstream os;
+        os.precision(10);
+        os << "flexbeam::Beam::carry: station must lie in [0, L] with L = " << getLength()
+           << " m (the whole beam), got " << station << " m";
+        throw std::invalid_argument(os.str());
+    }
     const auto [piece, local] = locate(station);
     const int k = guts_->carry(piece, body, local, X_SB, stabilizationRate);
     int before = 0;
@@ -140,7 +148,7 @@ void Beam::checkArcLength(const char* caller, double x) const {
         throw std::invalid_argument(std::string("flexbeam::Beam::") + caller +
                                     ": x must lie in [0, L] = [0, " +
                                     std::to_string(getLength()) + "] m, got " +
-                                    std::to_string(x));
+                                    std::to_string(x) + " m");
 }
 
 SimTK::Transform Beam::findSectionTransformInGround(const State& s, double x) const {

@@ -12,20 +12,10 @@
 
 namespace flexbeam {
 
-namespace {
-
-void checkStation(const char* caller, double x, double L) {
-    if (!(x >= 0 && x <= L))
-        throw std::invalid_argument(std::string("flexbeam::Beam::") + caller +
-                                    ": x must lie in [0, L] = [0, " + std::to_string(L) +
-                                    "] m, got " + std::to_string(x) + " m");
-}
-
-} // namespace
 
 SectionLoads Beam::calcSectionLoads(const SimTK::State& s, double x,
                                     SectionLoadMethod method) const {
-    checkStation("calcSectionLoads", x, getLength());
+    checkArcLength("calcSectionLoads", x);
     const auto [p, xl] = locate(x);
     const BeamSubsystem::Guts::LoadState l = guts_->loadState(s, p, "calcSectionLoads");
     return guts_->beam(p).model->sectionLoads(xl, l.x, l.xd, l.xdd, l.V, l.A, l.ports,

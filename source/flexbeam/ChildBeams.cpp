@@ -53,6 +53,7 @@ int BeamSubsystem::Guts::addChildBeam(int parent, double station, const Rotation
     record.parent = parent;
     record.parentStation = station;
     record.R_SF = R_SF;
+    record.childIndex = int(p.children.size());
     record.planarChain = p.planarChain && p.model->isPlanar() && turnsAboutZ(R_SF);
     const int index = addBeam(std::move(record));
     beams_[parent].children.push_back(index);
@@ -83,16 +84,21 @@ int BeamSubsystem::Guts::addSplitBeam(BeamRecord record) {
         const int count = ne / k + (i < ne % k ? 1 : 0);
         BeamOptions po = o;
         po.floatingFrames = 1;
-        po.elementLengths.assign(h.begin() + first, h.begin() + first + count);
+        if (i + 1 == k) { // the rest: the whole beam's length exactly
+            po.length = o.length - start;
+        } else {
+            po.length = 0;
+            for (int e = first; e < first + count; ++e)
+                po.length += h[e];
+        }
         po.numElements = count;
-        double len = 0;
-        for (double e : po.elementLengths)
-            len += e;
-        po.length = i + 1 == k ? o.length - start : len;
-        if (i + 1 == k) // the whole beam's length exactly, whatever the rounding
-            po.elementLengths.back() += po.length - len;
-        if (o.elementLengths.empty())
-            po.elementLengths.clear();
+        if (!o.elementLengths.empty()) { // the piece's slice, summing to its length
+            po.elementLengths.assign(h.begin() + first, h.begin() + first + count);
+            double sum = 0;
+            for (double e : po.elementLengths)
+                sum += e;
+            po.elementLengths.back() += po.length - sum;
+        }
         // Defaults of the whole beam, not of a piece.
         if (std::isnan(po.deflectionScale))
             po.deflectionScale = 0.01 * o.length;
@@ -111,7 +117,7 @@ int BeamSubsystem::Guts::addSplitBeam(BeamRecord record) {
         piece.model = std::make_shared<const BeamModel>(record.section, po);
         const int index = i == 0 ? addBeam(std::move(piece))
                                  : addChildBeam(pieces.back(), beams_[pieces.back()].options.length,
-                                                Rotation(), std::move(piece));
+                                                Rotation(0.0, SimTK::ZAxis), std::move(piece));
         pieces.push_back(index);
         starts.push_back(start);
         start += po.length;
@@ -139,9 +145,7 @@ BeamSubsystem::Guts::RootKinematics
 BeamSubsystem::Guts::childKinematics(int b, const RootKinematics& kp, const Eigen::VectorXd& qp,
                                      const Eigen::VectorXd& qdp) const {
     const BeamRecord& r = beams_[b];
-    const BeamRecord& p = beams_[r.parent];
-    const int c = int(std::find(p.children.begin(), p.children.end(), b) - p.children.begin());
-    const SectionMotion sm = p.model->sectionMotion(qp, qdp, childPort(r.parent, c));
+    const SectionMotion sm = beams_[r.parent].model->sectionMotion(qp, qdp, portInParent(b));
     const Rotation R_FpS(toSimTKMat33(sm.rotation));
     RootKinematics k;
     k.R_GF = kp.R_GF * R_FpS * r.R_SF;

@@ -7,7 +7,6 @@
 #include "flexbeam/detail/BeamSubsystemGuts.h"
 
 #include <Eigen/QR>
-#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -235,9 +234,7 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
             // The parent's section acceleration, turned into F's axes (F's
             // origin is the section's, so no shift).
             const BeamCache& pc = cache.beams[p];
-            const int c = int(std::find(beams_[p].children.begin(), beams_[p].children.end(), b) -
-                              beams_[p].children.begin());
-            const int j = childPort(p, c);
+            const int j = portInParent(b);
             const PortDynamics& port = pc.dynamics.ports[j];
             bc.R_FP = R_FG * toEigen(kin[p].R_GF);
             Matrix6d R6 = Matrix6d::Zero();
@@ -271,9 +268,7 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
             // Balance of the massless root frame: the wrench on the parent
             // at its port is the child's load on its root frame, in the
             // parent's axes: W_port - R6^T W_F = 0.
-            const int c = int(std::find(beams_[p].children.begin(), beams_[p].children.end(), b) -
-                              beams_[p].children.begin());
-            const int col = lambdaAt[p][childPort(p, c)], row = col - 6 * T;
+            const int col = lambdaAt[p][portInParent(b)], row = col - 6 * T;
             Matrix6d R6t = Matrix6d::Zero();
             R6t.block<3, 3>(0, 0) = R6t.block<3, 3>(3, 3) = bc.R_FP.transpose();
             Gatt.middleRows<6>(row) -= R6t * Q;
@@ -488,9 +483,7 @@ Vector6d BeamSubsystem::Guts::rootAcceleration(const State& s, int b) const {
                bc.kappa;
     // The parent's section acceleration with the solved port wrenches.
     const BeamCache& pc = cache.beams[p];
-    const std::vector<int>& siblings = beams_[p].children;
-    const int j =
-        childPort(p, int(std::find(siblings.begin(), siblings.end(), b) - siblings.begin()));
+    const int j = portInParent(b);
     const PortDynamics& port = pc.dynamics.ports[j];
     Vector6d A_S = port.a0 + port.P * rootAcceleration(s, p);
     for (std::size_t m = 0; m < pc.portWrench.size(); ++m)

@@ -42,6 +42,7 @@ public:
         child's root frame F in the parent's section frame S (a rotation;
         F's origin is S's). -1: clamped to the hub body. */
         int parent = -1;
+        int childIndex = -1; ///< position in the parent's children
         double parentStation = 0;
         SimTK::Rotation R_SF;
         /** Every frame from the hub down to this beam's F turns about the
@@ -121,6 +122,10 @@ public:
     /** Model port index of child beam @p c of beam @p b. */
     int childPort(int b, int c) const {
         return int(beams_[b].carried.size()) + c;
+    }
+    /** The port of child beam @p b in its parent's model. */
+    int portInParent(int b) const {
+        return childPort(beams_[b].parent, beams_[b].childIndex);
     }
     /** The pieces of the Beam whose first piece is @p b ({b} if unsplit). */
     std::vector<int> piecesOf(int b) const {
