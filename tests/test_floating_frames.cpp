@@ -484,3 +484,58 @@ TEST(FloatingFramesBadInput, EachRuleHasItsMessage) {
     EXPECT_LT(whole.getPiece(0).getIndex(), whole.getPiece(1).getIndex());
     EXPECT_EQ(whole.getPiece(1).getParentIndex(), whole.getPiece(0).getIndex());
 }
+// A link in two floating frames with a heavy body carried at its tip (the
+// validation arm's elbow), swung hard by a torque pulse: the child piece's
+// massless root frame meets the parent's port compliance through the
+// child's second-order articulated inertia, which the truncation leaves
+// slightly indefinite at about 9 % local deflection. Without the junction
+// inertia (Coupling.cpp) the run stopped at t = 0.0767 s ("Unable to advance
+// time"); with it the run goes on and the coast after the pulse conserves
+// energy.
+TEST(FloatingFrames, SplitLinkWithAHeavyTipBodyRunsThroughALargeSwing) {
+    const int K = 2;
+    SimTK::MultibodySystem system;
+    SimTK::SimbodyMatterSubsystem matter(system);
+    SimTK::GeneralForceSubsystem forces(system);
+    BeamSubsystem beams(system);
+    auto rigid = [](double m, double i) {
+        return SimTK::Body::Rigid(SimTK::MassProperties(m, Vec3(0), SimTK::Inertia(i, i, i)));
+    };
+    MobilizedBody::Pin shoulder(matter.Ground(), Transform(), rigid(1.0, 0.01), Transform());
+    SimTK::Force::Custom(forces, new test::HubTorque(shoulder, [](double t) {
+                             return t < 0.5 ? 20 * std::sin(2 * M_PI * t / 0.5) : 0.0;
+                         }));
+    BeamSection section;
+    section.massPerLength = 0.675;
+    section.bendingStiffness = 36.5;
+    BeamOptions o;
+    o.length = 0.6;
+    o.numElements = 8;
+    o.floatingFrames = K;
+    const Transform X_HF1(Vec3(0.05, 0, 0));
+    Beam link1(beams, shoulder, X_HF1, section, o);
+    MobilizedBody::Free elbow(shoulder, X_HF1, rigid(0.5, 5e-4), Transform());
+    link1.carry(elbow, 0.6);
+    State s = system.realizeTopology();
+    system.realize(s, SimTK::Stage::Position);
+    beams.assembleCarriedBodies(s);
+    SimTK::RungeKuttaMersonIntegrator integ(system);
+    integ.setAccuracy(1e-7);
+    SimTK::TimeStepper ts(system, integ);
+    ts.initialize(s);
+    double E0 = 0, dE = 0, tipMax = 0;
+    for (int k = 1; k <= 160; ++k) {
+        ts.stepTo(0.005 * k);
+        const State& e = ts.getState();
+        tipMax = std::max(tipMax, std::abs(link1.getTipDeflection(e)));
+        const double E = test::totalEnergy(system, beams, e);
+        if (k == 100) E0 = E;
+        if (k > 100) dE = std::max(dE, std::abs(E - E0));
+    }
+    std::printf("K = %d: steps %d, max tip %.4f m (%.1f %% of L), energy after the pulse "
+                "%.6f J, drift %.3e J\n",
+                K, integ.getNumStepsTaken(), tipMax, 100 * tipMax / 0.6, E0, dE);
+    EXPECT_NEAR(ts.getState().getTime(), 0.8, 1e-12);
+    EXPECT_GT(tipMax, 0.05);
+    EXPECT_LT(dE, 1e-8 * E0);
+}

@@ -6,6 +6,8 @@
 #include "flexbeam/SimbodyEigen.h"
 #include "flexbeam/detail/BeamSubsystemGuts.h"
 
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <Eigen/QR>
 #include <cmath>
 #include <sstream>
@@ -143,6 +145,31 @@ Eigen::VectorXd solveRankDeficient(const Eigen::MatrixXd& A, const Eigen::Vector
     return cod.solve(b);
 }
 
+// The inertia J (symmetric positive semi-definite) given to a child beam's
+// massless root frame so that its junction with the parent stays solvable.
+// The junction's matrix is 1 + A C, with A = -Lambda the child's
+// articulated inertia and C the parent's port compliance (both in the
+// child's axes): its eigenvalues are at least 1 + lambda_min(A) |C|. The
+// second-order energy keeps A positive semi-definite only to O(q^2), and
+// a short FE piece has an articulated rotational inertia close to zero, so
+// the truncation can make A indefinite; once lambda_min(A) |C| nears -1 the
+// accelerations blow up. J lifts every eigenvalue of A below
+// -delta = -1 / (4 |C|_F) to -delta, so the junction's eigenvalues stay
+// >= 3/4; J = 0 (one 6 x 6 Cholesky) in every other case, where the
+// model's equations are used exactly. Records the largest eigenvalue of J.
+Matrix6d junctionInertia(const Matrix6d& Lambda, const Matrix6d& C,
+                         BeamSubsystem::Guts::BeamCache& bc) {
+    const Matrix6d A = -0.5 * (Lambda + Lambda.transpose());
+    const double delta = 0.25 / std::max(C.norm(), 1e-300);
+    bc.junctionInertia = 0;
+    if (Eigen::LLT<Matrix6d>(A + delta * Matrix6d::Identity()).info() == Eigen::Success)
+        return Matrix6d::Zero();
+    const Eigen::SelfAdjointEigenSolver<Matrix6d> es(A);
+    const Eigen::Matrix<double, 6, 1> lift = (-es.eigenvalues().array() - delta).cwiseMax(0.0);
+    bc.junctionInertia = lift.maxCoeff();
+    return es.eigenvectors() * lift.asDiagonal() * es.eigenvectors().transpose();
+}
+
 } // namespace
 
 int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
@@ -217,6 +244,7 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
         // The effective acceleration of F (in F) as a function of the
         // unknowns, A_F = G y + h.
         bc.G.setZero(6, N);
+        Matrix6d Cport = Matrix6d::Zero(); // a child's parent port compliance, in F's axes
         if (p < 0) {
             // The hub body's acceleration moved to F's origin, in F, minus
             // gravity: A_F = Phi A_B + kappa.
@@ -246,20 +274,26 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
                     pc.dynamics.C.block<6, 6>(6 * j, 6 * m) * Dm;
             }
             bc.G = R6 * GS;
+            Cport = R6 * pc.dynamics.C.block<6, 6>(6 * j, 6 * j) * R6.transpose();
             bc.h = R6 * (port.a0 + port.P * pc.h);
             bc.Phi.setZero();
             bc.Phi.block<3, 3>(0, 0) = bc.Phi.block<3, 3>(3, 3) = R_FG;
             bc.kappa.setZero();
         }
+        // A child's root frame has no inertia of its own: the child's
+        // articulated inertia -Lambda alone meets the parent's port
+        // compliance (junctionInertia above says when that needs help).
+        const Matrix6d Lambda =
+            p < 0 ? d.Lambda : Matrix6d(d.Lambda - junctionInertia(d.Lambda, Cport, bc));
         // The beam's load on its root frame, W_F = (W0 + Lambda h) + Q y.
         Eigen::Matrix<double, 6, Eigen::Dynamic>& Q = ws.Q;
-        Q = d.Lambda * bc.G;
+        Q = Lambda * bc.G;
         const int np = int(d.ports.size());
         for (int m = 0; m < np; ++m) {
             const Eigen::Matrix<double, 6, Eigen::Dynamic> Dm = directions(b, m);
             Q.middleCols(lambdaAt[b][m], Dm.cols()) += d.ports[m].R * Dm;
         }
-        const Vector6d Wc = d.W0 + d.Lambda * bc.h;
+        const Vector6d Wc = d.W0 + Lambda * bc.h;
         if (p < 0) {
             const int h = 6 * hubSlot_[b];
             Fc.segment<6>(h) += bc.Phi.transpose() * Wc;

@@ -84,6 +84,11 @@ public:
         /** Row block of the coupled solve: A_F = G y + h (y the unknowns). */
         Eigen::MatrixXd G;
         Vector6d h;
+        /** A child beam: the largest eigenvalue of the inertia its massless
+        root frame was given to keep the junction solvable (0 when the
+        child's second-order articulated inertia is positive
+        semi-definite), kg or kg m^2. */
+        double junctionInertia = 0;
     };
     /** Matrices of the coupled solve, kept between realizations so that a
     right-hand side does not allocate them again. */
