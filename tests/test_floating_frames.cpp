@@ -539,3 +539,18 @@ TEST(FloatingFrames, SplitLinkWithAHeavyTipBodyRunsThroughALargeSwing) {
     EXPECT_GT(tipMax, 0.05);
     EXPECT_LT(dE, 1e-8 * E0);
 }
+
+TEST(FloatingFrames, ModalPiecesCarryTheInertiaBeyondThemInTheirBasis) {
+    // Each piece's modes are those of the piece loaded, at its tip, by the
+    // rest of the beam as a rigid body: 2 modes per piece then follow the FE
+    // pieces closely; the piece's own clamped-free modes would not.
+    const PulseRun fe = runPulse(0.4, 4, 8, 1e-9, false, true);
+    const PulseRun modal = runPulse(0.4, 4, 8, 1e-9, true, true);
+    const double amplitude = test::maxAbs(fe.tip);
+    const double diff = maxDifference(fe.tip, modal.tip);
+    std::printf("4 pieces, 2 modes each vs FE pieces: %.3e m of %.3e m (%.3f %%), energy drift "
+                "%.1e\n",
+                diff, amplitude, 100 * diff / amplitude, modal.energyDrift);
+    EXPECT_LT(diff, 0.01 * amplitude);
+    EXPECT_LT(modal.energyDrift, 1e-7);
+}

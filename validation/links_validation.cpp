@@ -267,13 +267,16 @@ int main(int argc, char** argv) {
             if (Theta == 0.5)
                 continue;
             // Floating frames (large deflection): k pieces per link, FE and
-            // modal pieces (2 modes each).
-            for (int k : {2, 4}) {
-                runs.push_back({"flexbeam_n8_k" + std::to_string(k) + sfx, "flexbeam", 8, 0,
-                                Theta, k});
-                runs.push_back({"flexbeam_n8_k" + std::to_string(k) + "_modal2" + sfx,
-                                "flexbeam", 8, 2, Theta, k});
-            }
+            // modal pieces (modes per piece). --full adds the slow ones: FE
+            // k = 2 (its junction is stiff at the large swing) and 1-mode
+            // pieces (short pieces' modes are fast).
+            std::vector<std::pair<int, int>> splits{{2, 2}, {4, 0}, {4, 2}};
+            if (cl.full)
+                splits.insert(splits.end(), {{2, 0}, {4, 1}, {8, 1}});
+            for (const auto& [k, modes] : splits)
+                runs.push_back({"flexbeam_n8_k" + std::to_string(k) +
+                                    (modes ? "_modal" + std::to_string(modes) : "") + sfx,
+                                "flexbeam", 8, modes, Theta, k});
         }
         runs.push_back({"flexbeam_n8_modal3", "flexbeam", 8, 3, 1.0});
         if (const char* only = std::getenv("FLEXBEAM_LINKS_ONLY")) { // debugging one run

@@ -144,8 +144,9 @@ BandMatrix assembleDamping(const BeamMesh& mesh, const BeamOptions& o,
 } // namespace
 
 BeamModel::BeamModel(const BeamSection& section, const BeamOptions& options,
-                     std::vector<AttachedBody> bodies)
-    : section_(section), options_(options), bodies_(std::move(bodies)) {
+                     std::vector<AttachedBody> bodies, std::vector<AttachedBody> basisBodies)
+    : section_(section), options_(options), bodies_(std::move(bodies)),
+      basisBodies_(std::move(basisBodies)) {
     validateBeamInput(section, options);
     if (options.floatingFrames != 1)
         detail::rejectInput("BeamOptions.floatingFrames (k) of a BeamModel",
@@ -154,6 +155,8 @@ BeamModel::BeamModel(const BeamSection& section, const BeamOptions& options,
                             "flexbeam::Beam option (the Beam builds one BeamModel per piece)");
     for (std::size_t j = 0; j < bodies_.size(); ++j)
         validateAttachedBody(bodies_[j], int(j), options.length);
+    for (std::size_t j = 0; j < basisBodies_.size(); ++j)
+        validateAttachedBody(basisBodies_[j], int(bodies_.size() + j), options.length);
     mesh_ = BeamMesh(
         BeamMesh::nodesOf(options.length, options.numElements, options.elementLengths),
         DofFamilies{options.axialDofs, options.outOfPlaneBending, options.torsion});

@@ -75,7 +75,16 @@ public:
     is not positive, or an inertia that is not symmetric positive
     semi-definite. */
     BeamModel(const BeamSection& section, const BeamOptions& options,
-              std::vector<AttachedBody> bodies = {});
+              std::vector<AttachedBody> bodies = {},
+              std::vector<AttachedBody> basisBodies = {});
+    /** Rigid bodies whose inertia the modal basis includes but the
+    equations do not (second constructor argument list): the structure
+    beyond a piece of a beam split into floating frames, lumped at the
+    piece's child ports, so that the piece's modes are those of the piece
+    loaded by what it carries. The basis is then M-orthonormalized again in
+    the model's own mass matrix; modalFrequencies() are those of the beam
+    with these bodies. Ignored without modal reduction. */
+    const std::vector<AttachedBody>& basisBodies() const { return basisBodies_; }
 
     const BeamSection& section() const { return section_; } ///< as given
     const BeamOptions& options() const { return options_; } ///< as given
@@ -259,6 +268,7 @@ private:
     BeamMesh mesh_;
     double tipX_ = 0;
     std::vector<AttachedBody> bodies_;
+    std::vector<AttachedBody> basisBodies_;
     MassMoments moments_;
     double totalMass_ = 0;
     detail::FeOperators fe_;

@@ -189,7 +189,9 @@ struct BeamOptions {
     /** Optional modal reduction (default off: all FE DOFs). With
     floatingFrames > 1 it applies to each piece: numModes modes per piece (or
     every mode of a piece below cutoffFrequency), of the piece clamped in its
-    own frame with the tip mass and carried bodies it holds. */
+    own frame with the tip mass and carried bodies it holds and, lumped at
+    its tip as a rigid body at rest, everything beyond it
+    (BeamModel::basisBodies()). */
     ModalOptions modal;
     /** Number of floating frames k >= 1 (large deflection; a flexbeam::Beam
     option, a BeamModel is always one piece). With k > 1 the Beam is split

@@ -5,6 +5,7 @@
 #include "flexbeam/detail/BeamSubsystemGuts.h"
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -178,22 +179,89 @@ int BeamSubsystem::Guts::carry(int b, const MobilizedBody& body, double station,
     return int(r.carried.size()) - 1;
 }
 
+namespace {
+
+// Rigid mass properties about a frame's origin, in its axes: mass, first
+// moment, inertia about the origin.
+struct RigidLump {
+    double m = 0;
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
+    // Adds @p o given in a frame at p turned by R.
+    void add(const RigidLump& o, const Eigen::Matrix3d& R, const Eigen::Vector3d& p) {
+        const Eigen::Vector3d cR = R * o.c;
+        m += o.m;
+        c += o.m * p + cR;
+        I += R * o.I * R.transpose() +
+             o.m * (p.squaredNorm() * Eigen::Matrix3d::Identity() - p * p.transpose()) +
+             2 * p.dot(cR) * Eigen::Matrix3d::Identity() - p * cR.transpose() -
+             cR * p.transpose();
+    }
+};
+
+// The rigid inertia of a model at rest (its second-order energy at q = 0).
+RigidLump restInertia(const BeamModel& model) {
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.numCoordinates());
+    RigidLump l;
+    l.m = model.totalMass();
+    l.c = model.firstMassMoment(zero);
+    auto T = [&](const Eigen::Vector3d& w) {
+        FrameMotion V;
+        V.omega = w;
+        return model.kineticEnergy(zero, zero, V);
+    };
+    const Eigen::Matrix3d E = Eigen::Matrix3d::Identity();
+    for (int i = 0; i < 3; ++i)
+        l.I(i, i) = 2 * T(E.col(i));
+    for (int i = 0; i < 3; ++i)
+        for (int j = i + 1; j < 3; ++j)
+            l.I(i, j) = l.I(j, i) = T(E.col(i) + E.col(j)) - 0.5 * (l.I(i, i) + l.I(j, j));
+    return l;
+}
+
+} // namespace
+
 void BeamSubsystem::Guts::rebuildModel(int b) {
     BeamRecord& r = beams_.at(b);
-    std::vector<AttachedBody> bodies;
+    std::vector<AttachedBody> bodies, basisBodies;
     for (const CarriedRecord& k : r.carried)
         bodies.push_back(attachedBodyOf(k.massProperties, k.station, k.X_SB));
+    // A modal beam's basis sees, at each child's port, everything beyond it
+    // as a rigid body (at rest): the piece's modes loaded by what it carries.
+    std::function<RigidLump(int)> beyond = [&](int c) {
+        RigidLump l = restInertia(*beams_[c].model);
+        for (int g : beams_[c].children)
+            l.add(beyond(g), toEigen(beams_[g].R_SF),
+                  Eigen::Vector3d(beams_[g].parentStation, 0, 0));
+        return l;
+    };
     for (int child : r.children) {
         AttachedBody port;
         port.station = beams_[child].parentStation;
         port.massless = true;
         bodies.push_back(port);
+        if (!r.options.modal.enabled)
+            continue;
+        RigidLump inS; // in the section frame S at the port
+        inS.add(beyond(child), toEigen(beams_[child].R_SF), Eigen::Vector3d::Zero());
+        AttachedBody lump;
+        lump.station = port.station;
+        lump.mass = inS.m;
+        lump.massCenter = inS.c / inS.m;
+        const Eigen::Vector3d& x = lump.massCenter;
+        lump.inertia = inS.I - inS.m * (x.squaredNorm() * Eigen::Matrix3d::Identity() -
+                                        x * x.transpose());
+        lump.inertia = 0.5 * (lump.inertia + lump.inertia.transpose());
+        basisBodies.push_back(lump);
     }
-    auto model =
-        std::make_shared<const BeamModel>(r.section, r.options, std::move(bodies));
+    auto model = std::make_shared<const BeamModel>(r.section, r.options, std::move(bodies),
+                                                   std::move(basisBodies));
     r.superseded.push_back(r.model);
     r.model = std::move(model);
     invalidateSubsystemTopologyCache();
+    // What this beam carries is part of its parent's basis.
+    if (r.parent >= 0 && beams_[r.parent].options.modal.enabled)
+        rebuildModel(r.parent);
 }
 
 BeamSubsystem::Guts::Attachment BeamSubsystem::Guts::attachment(const State& s, int b,

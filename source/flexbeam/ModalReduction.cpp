@@ -5,6 +5,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
@@ -54,9 +55,19 @@ void BeamModel::buildModalBasis() {
     // d2 I_zz/dq2 + a_x d2 c_x/dq2, i.e. K - Omega^2 (M11 + M22) + Omega^2
     // (r D0 + D1) for the centroid (eq. 27, CCM; the TLM has no D terms),
     // with the contributions of the tip body and the carried bodies.
-    Eigen::MatrixXd K = fe_.stiffness.toDense();
+    // With basis bodies, the modes of the beam that carries them too.
+    std::unique_ptr<BeamModel> loaded;
+    if (!basisBodies_.empty()) {
+        BeamOptions plain = options_;
+        plain.modal = ModalOptions();
+        std::vector<AttachedBody> all = bodies_;
+        all.insert(all.end(), basisBodies_.begin(), basisBodies_.end());
+        loaded = std::make_unique<BeamModel>(section_, plain, std::move(all));
+    }
+    const detail::FeOperators& ref = loaded ? loaded->fe_ : fe_;
+    Eigen::MatrixXd K = ref.stiffness.toDense();
     if (W2 > 0) {
-        const auto& k = fe_.kinetic;
+        const auto& k = ref.kinetic;
         if (k.entry[detail::kIzz].c2.size() > 0)
             K -= 0.5 * W2 * k.entry[detail::kIzz].c2.toDense();
         if (k.entry[detail::kCx].c2.size() > 0)
@@ -72,7 +83,7 @@ void BeamModel::buildModalBasis() {
               "softens above its critical rate: choose a lower rate or the CCM";
         throw std::invalid_argument(os.str());
     }
-    const Eigen::MatrixXd M = mass().toDense();
+    const Eigen::MatrixXd M = ref.kinetic.M.toDense();
     Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(M, K);
     if (es.info() != Eigen::Success)
         throw std::runtime_error("flexbeam: the modal eigen-solve failed");
@@ -106,6 +117,13 @@ void BeamModel::buildModalBasis() {
         }
     }
     basis_ = vectors.leftCols(k); // M-orthonormal
+    if (loaded) {
+        // The same span, M-orthonormal in this model's own mass matrix.
+        const Eigen::MatrixXd Mown = mass().toDense();
+        const Eigen::MatrixXd G = basis_.transpose() * Mown * basis_;
+        const Eigen::LLT<Eigen::MatrixXd> llt(G);
+        basis_ = llt.matrixU().solve<Eigen::OnTheRight>(basis_);
+    }
     modalFrequencies_ = w.head(k);
     modal_.kinetic = project(fe_.kinetic, basis_);
     if (options_.linearDrag > 0)
