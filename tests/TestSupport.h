@@ -59,6 +59,14 @@ inline SimTK::SpatialVec totalMomentum(const SimTK::SimbodyMatterSubsystem& matt
     return matter.calcSystemMomentumAboutGroundOrigin(s) + beams.calcMomentumAboutGroundOrigin(s);
 }
 
+// Largest |a_k - b_k| of two series of equal length.
+inline double maxDifference(const std::vector<double>& a, const std::vector<double>& b) {
+    double m = 0;
+    for (std::size_t k = 0; k < a.size() && k < b.size(); ++k)
+        m = std::max(m, std::abs(a[k] - b[k]));
+    return m;
+}
+
 inline double maxAbs(const std::vector<double>& v) {
     double m = 0;
     for (double x : v) m = std::max(m, std::abs(x));

@@ -121,12 +121,6 @@ History runPinned(const IdentityCase& c, Carrier carrier, double accuracy) {
     return h;
 }
 
-double maxDiff(const std::vector<double>& a, const std::vector<double>& b) {
-    double m = 0;
-    for (std::size_t k = 0; k < a.size(); ++k)
-        m = std::max(m, std::abs(a[k] - b[k]));
-    return m;
-}
 
 class PinnedIdentity : public ::testing::TestWithParam<IdentityCase> {};
 
@@ -138,7 +132,7 @@ TEST_P(PinnedIdentity, CarriedBodyMovesLikeTheBuiltInTipMass) {
     const History ref = runPinned(c, Carrier::TipMass, accuracy);
     for (Carrier carrier : {Carrier::Free, Carrier::Planar}) {
         const History h = runPinned(c, carrier, accuracy);
-        const double dTip = maxDiff(h.tip, ref.tip), dRate = maxDiff(h.rate, ref.rate);
+        const double dTip = test::maxDifference(h.tip, ref.tip), dRate = test::maxDifference(h.rate, ref.rate);
         std::printf("%s %s: max tip diff %.2e m (of %.1e), rate diff %.2e rad/s, max "
                     "attachment error %.2e m\n",
                     c.name, carrier == Carrier::Free ? "Free" : "Planar", dTip,

@@ -12,6 +12,7 @@
 //    and a child continuing its parent's axis is the unsplit beam;
 //  - bad input, one test per rule.
 #include "TestSupport.h"
+#include "TipLoadedCantilever.h"
 #include "reference/Elastica.h"
 
 #include <gtest/gtest.h>
@@ -28,64 +29,20 @@ using SimTK::State;
 using SimTK::Transform;
 using SimTK::Vec3;
 
-namespace {
-
-BeamSection unitSection() {
-    BeamSection s;
-    s.massPerLength = 1;
-    s.bendingStiffness = 1;
-    s.axialStiffness = 1e4;
-    return s;
-}
-
-// A cantilever (L = 1, EI = 1, rho = 1) clamped to a welded base, with a
-// small body carried at its tip loaded by a dead force P along y_Ground,
-// found by the static solve. Returns the tip's (deflection, shortening).
-struct SettledTip {
-    double deflection, shortening, residual;
-    int iterations;
-};
-SettledTip settleUnderTipLoad(double load, int pieces, int elements) {
-    SimTK::MultibodySystem system;
-    SimTK::SimbodyMatterSubsystem matter(system);
-    SimTK::GeneralForceSubsystem forces(system);
-    BeamSubsystem beams(system);
-    SimTK::Body::Rigid baseBody(SimTK::MassProperties(1, Vec3(0), SimTK::Inertia(1)));
-    MobilizedBody::Weld base(matter.Ground(), Transform(), baseBody, Transform());
-    BeamOptions o;
-    o.length = 1;
-    o.numElements = elements;
-    o.floatingFrames = pieces;
-    o.divergenceLimit = 10;     // the unsplit beam deflects as the linear one
-    Beam beam(beams, base, Transform(), unitSection(), o);
-    SimTK::Body::Rigid tipBody(
-        SimTK::MassProperties(0.1, Vec3(0), SimTK::Inertia(1e-3)));
-    MobilizedBody::Free tip(matter.Ground(), Transform(Vec3(1, 0, 0)), tipBody, Transform());
-    beam.carry(tip, 1.0);
-    SimTK::Force::ConstantForce(forces, tip, Vec3(0), Vec3(0, load, 0));
-    State s = system.realizeTopology();
-    const BeamSubsystem::StaticSolution sol = beams.solveStaticEquilibrium(s);
-    system.realize(s, SimTK::Stage::Acceleration);
-    return {beam.getTipDeflection(s), -beam.getTipAxialDisplacement(s), sol.residual,
-            sol.iterations};
-}
-
-} // namespace
-
 TEST(Elastica, SplitBeamConvergesToTheExactElastica) {
     for (double load : {1.0, 3.0}) {
         const reference::ElasticaTip exact = reference::elasticaTip(load);
         std::vector<double> err;
         for (int k : {1, 2, 4, 8}) {
-            const SettledTip t = settleUnderTipLoad(load, k, 16);
+            const test::TipLoadedEquilibrium t = test::solveTipLoadedCantilever(load, k, 16);
             const double e = std::abs(t.deflection - exact.deflection) / exact.deflection;
             std::printf("PL^2/EI = %g  k = %d: v/L = %.6f (elastica %.6f, error %.3e), "
                         "shortening %.6f (elastica %.6f), %d Newton iterations, residual "
                         "%.1e\n",
                         load, k, t.deflection, exact.deflection, e, t.shortening,
-                        exact.shortening, t.iterations, t.residual);
+                        exact.shortening, t.solution.iterations, t.solution.residual);
             // Accelerations left against the load per mass P / (rho L) = P.
-            ASSERT_LT(t.residual, 1e-6 * load);
+            ASSERT_LT(t.solution.residual, 1e-6 * load);
             if (k == 1) // the second-order beam deflects as the linear one
                 EXPECT_NEAR(t.deflection, load / 3, 1e-6 * load);
             err.push_back(e);
@@ -152,12 +109,6 @@ PulseRun runPulse(double torque, int pieces, int elements, double accuracy,
     return r;
 }
 
-double maxDifference(const std::vector<double>& a, const std::vector<double>& b) {
-    double d = 0;
-    for (std::size_t i = 0; i < a.size(); ++i)
-        d = std::max(d, std::abs(a[i] - b[i]));
-    return d;
-}
 
 } // namespace
 
@@ -167,7 +118,7 @@ TEST(FloatingFrames, SmallAmplitudeIdentityWithTheUnsplitBeam) {
         for (double torque : {0.4, 0.2, 0.1}) {
             const PulseRun one = runPulse(torque, 1, 8, 1e-10);
             const PulseRun split = runPulse(torque, k, 8, 1e-10);
-            diff.push_back(maxDifference(one.tip, split.tip));
+            diff.push_back(test::maxDifference(one.tip, split.tip));
             amp.push_back(test::maxAbs(one.tip));
             std::printf("k = %d, torque %.2f N m: tip amplitude %.4e m (%.2f %% of L), max "
                         "difference %.3e m, energy drift %.1e / %.1e\n",
@@ -187,7 +138,7 @@ TEST(FloatingFrames, CarriedTipBodyOnTheLastPiece) {
     const PulseRun one = runPulse(0.4, 1, 8, 1e-10, false, true);
     const PulseRun split = runPulse(0.4, 2, 8, 1e-10, false, true);
     std::printf("carried tip: amplitude %.4e, difference %.3e, energy drift %.1e / %.1e\n",
-                test::maxAbs(one.tip), maxDifference(one.tip, split.tip), one.energyDrift,
+                test::maxAbs(one.tip), test::maxDifference(one.tip, split.tip), one.energyDrift,
                 split.energyDrift);
     EXPECT_LT(split.energyDrift, 1e-7);
 }
@@ -547,7 +498,7 @@ TEST(FloatingFrames, ModalPiecesCarryTheInertiaBeyondThemInTheirBasis) {
     const PulseRun fe = runPulse(0.4, 4, 8, 1e-9, false, true);
     const PulseRun modal = runPulse(0.4, 4, 8, 1e-9, true, true);
     const double amplitude = test::maxAbs(fe.tip);
-    const double diff = maxDifference(fe.tip, modal.tip);
+    const double diff = test::maxDifference(fe.tip, modal.tip);
     std::printf("4 pieces, 2 modes each vs FE pieces: %.3e m of %.3e m (%.3f %%), energy drift "
                 "%.1e\n",
                 diff, amplitude, 100 * diff / amplitude, modal.energyDrift);

@@ -8,7 +8,7 @@
 //
 // Writes OUT/floating_frames.json for make_floating_frames.py.
 // Usage: floating_frames_validation [--out DIR]
-#include "flexbeam/flexbeam.h"
+#include "TipLoadedCantilever.h"
 #include "reference/Elastica.h"
 
 #include <chrono>
@@ -19,14 +19,6 @@
 #include <iostream>
 #include <string>
 
-using flexbeam::Beam;
-using flexbeam::BeamOptions;
-using flexbeam::BeamSection;
-using flexbeam::BeamSubsystem;
-using SimTK::MobilizedBody;
-using SimTK::State;
-using SimTK::Transform;
-using SimTK::Vec3;
 
 namespace {
 
@@ -37,35 +29,13 @@ struct Settled {
 
 Settled solve(double load, int pieces) {
     const auto t0 = std::chrono::steady_clock::now();
-    SimTK::MultibodySystem system;
-    SimTK::SimbodyMatterSubsystem matter(system);
-    SimTK::GeneralForceSubsystem forces(system);
-    BeamSubsystem beams(system);
-    MobilizedBody::Weld base(matter.Ground(), Transform(),
-                             SimTK::Body::Rigid(SimTK::MassProperties(1, Vec3(0), SimTK::Inertia(1))),
-                             Transform());
-    BeamSection section;
-    section.massPerLength = 1;
-    section.bendingStiffness = 1;
-    BeamOptions o;
-    o.length = 1;
-    o.numElements = 16;
-    o.floatingFrames = pieces;
-    o.divergenceLimit = 10; // the unsplit beam deflects like the linear one
-    Beam beam(beams, base, Transform(), section, o);
-    MobilizedBody::Free tip(matter.Ground(), Transform(Vec3(1, 0, 0)),
-                            SimTK::Body::Rigid(SimTK::MassProperties(0.1, Vec3(0), SimTK::Inertia(1e-3))),
-                            Transform());
-    beam.carry(tip, 1.0);
-    SimTK::Force::ConstantForce(forces, tip, Vec3(0), Vec3(0, load, 0));
-    State s = system.realizeTopology();
-    const BeamSubsystem::StaticSolution sol = beams.solveStaticEquilibrium(s);
-    system.realize(s, SimTK::Stage::Position);
+    const flexbeam::test::TipLoadedEquilibrium e =
+        flexbeam::test::solveTipLoadedCantilever(load, pieces, 16);
     Settled r;
-    r.deflection = beam.getTipDeflection(s);
-    r.shortening = -beam.getTipAxialDisplacement(s);
-    r.angle = beam.getTipSlope(s);
-    r.iterations = sol.iterations;
+    r.deflection = e.deflection;
+    r.shortening = e.shortening;
+    r.angle = e.angle;
+    r.iterations = e.solution.iterations;
     r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;
 }
