@@ -115,23 +115,30 @@ def main():
     for p in loads:
         ax[0].loglog(ks, [by[(p, k)]["tip_error"] for k in ks], "o-", label=f"PL²/EI = {p:g}")
     ax[0].loglog(ks, [0.1 * (k / ks[0]) ** -3 for k in ks], "k:", label="k⁻³")
+    ax[0].set_xticks(ks)
+    ax[0].set_xticklabels([str(k) for k in ks])
+    ax[0].minorticks_off()
     ax[0].set_xlabel("floating frames k")
     ax[0].set_ylabel("tip error along the load (relative)")
     ax[0].set_title("Elastica: cantilever under a dead tip load")
     ax[0].grid(alpha=0.3, which="both")
     ax[0].legend(fontsize=7)
     for case, mk in (("theta1", "o"), ("theta2", "s")):
-        rows = [r for r in arm_rows if r[0] == case and r[3] == 0]
-        if rows:
-            rows.sort(key=lambda r: r[2])
-            ax[1].loglog([r[5] for r in rows], [r[4] for r in rows], mk + "-",
-                         label=f"flexbeam FE, k = {', '.join(str(r[2]) for r in rows)} "
-                               f"(Theta = {links[case]['theta_rad']:g})")
-            rfe = sorted((r["n"], r["rms_tip1_m"], r["wall_s"]) for r in links[case]["runs"].values()
-                         if r["model"] == "rfe")
-            amp = links[case]["amplitude"]["tip1_m"]
-            ax[1].loglog([w for _, _, w in rfe], [e / amp for _, e, _ in rfe], mk + "--",
-                         color="gray", label=f"RFE chain m = {', '.join(str(m) for m, _, _ in rfe)}")
+        if case not in links:
+            continue
+        for modal, style in ((False, "-"), (True, "-.")):
+            rows = sorted((r for r in arm_rows if r[0] == case and bool(r[3]) == modal),
+                          key=lambda r: (r[2], r[3]))
+            if rows:
+                ax[1].loglog([r[5] for r in rows], [r[4] for r in rows], mk + style,
+                             label=f"flexbeam {'modal' if modal else 'FE'}, k = "
+                                   f"{', '.join(str(r[2]) for r in rows)} "
+                                   f"(Theta = {links[case]['theta_rad']:g})")
+        rfe = sorted((r["n"], r["rms_tip1_m"], r["wall_s"]) for r in links[case]["runs"].values()
+                     if r["model"] == "rfe")
+        amp = links[case]["amplitude"]["tip1_m"]
+        ax[1].loglog([w for _, _, w in rfe], [e / amp for _, e, _ in rfe], mk + "--",
+                     color="gray", label=f"RFE chain m = {', '.join(str(m) for m, _, _ in rfe)}")
     ax[1].set_xlabel("wall time [s]")
     ax[1].set_ylabel("RMS link 1 tip error / amplitude")
     ax[1].set_title("Two-link arm: error against cost")
