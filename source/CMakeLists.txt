@@ -19,6 +19,7 @@ add_library(flexbeam
     flexbeam/BeamLoads.cpp
     flexbeam/BeamMeasure.cpp
     flexbeam/Visualization.cpp
+    flexbeam/HistoryRecorder.cpp
 )
 add_library(flexbeam::flexbeam ALIAS flexbeam)
 target_include_directories(flexbeam PUBLIC

@@ -29,6 +29,7 @@ flexbeam_test(test_section_loads)
 flexbeam_test(test_section_loads_simbody)
 flexbeam_test(test_threads)
 flexbeam_test(test_floating_frames)
+flexbeam_test(test_history_recorder)
 
 # The exported CMake package works for a downstream Release build.
 add_test(NAME InstalledPackage.ConsumerBuildsAndRunsInRelease

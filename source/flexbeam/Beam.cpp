@@ -314,6 +314,32 @@ Vec3 Beam::getDisplacement(const State& s, double x) const {
     return toSimTK(Eigen::Vector3d(getModel().displacement(getModel().toFE(guts_->q(s, index_)), x)));
 }
 
+SectionMotion Beam::calcSectionMotion(const State& s, double x) const {
+    checkArcLength("calcSectionMotion", x);
+    const auto [p, xl] = locate(x);
+    const BeamModel& m = *guts_->beam(p).model;
+    const SectionMotion local =
+        m.sectionMotionAt(m.toFE(guts_->q(s, p)), m.toFE(guts_->qd(s, p)), xl);
+    if (p == index_)
+        return local;
+    // The piece's section in Ground, then seen from the root frame F.
+    const BeamSubsystem::Guts::RootKinematics kp = guts_->rootKinematics(s, p);
+    const BeamSubsystem::Guts::RootKinematics kr = guts_->rootKinematics(s, index_);
+    const Eigen::Matrix3d R_GP = toEigen(kp.R_GF), R_GR = toEigen(kr.R_GF);
+    const Eigen::Vector3d r_RP = toEigen(Vec3(kp.p_BF_G - kr.p_BF_G)); // in Ground
+    const Eigen::Vector3d r_G = r_RP + R_GP * local.position;          // F origin to section
+    const Eigen::Vector3d v_G =
+        R_GP * (kp.V.velocity + kp.V.omega.cross(local.position) + local.velocity);
+    const Eigen::Vector3d vR_G = R_GR * kr.V.velocity, wR_G = toEigen(kr.w_G);
+    SectionMotion out;
+    out.position = R_GR.transpose() * r_G;
+    out.velocity = R_GR.transpose() * (v_G - vR_G - wR_G.cross(r_G));
+    out.rotation = R_GR.transpose() * R_GP * local.rotation;
+    out.angularVelocity =
+        R_GR.transpose() * (toEigen(kp.w_G) + R_GP * local.angularVelocity - wR_G);
+    return out;
+}
+
 Vec3 Beam::findPointLocationInGround(const State& s, double x) const {
     checkArcLength("findPointLocationInGround", x);
     const auto [p, xl] = locate(x);

@@ -181,6 +181,14 @@ public:
     double getTipTwist(const SimTK::State& state) const;
     /** Deformation (u1, u2, u3) at undeformed position x in [0, L], in F, m. */
     SimTK::Vec3 getDisplacement(const SimTK::State& state, double x) const;
+    /** The deformed section at arc length x in [0, L] relative to the root
+    frame F, in F, with its rates (Stage::Velocity): centroid position
+    (x + u1, u2, u3) and velocity (m, m/s), R_FS and the section's angular
+    velocity relative to F (rad/s). For a beam in floating frames the pieces'
+    frames are included: position and R_FS are those of
+    findSectionTransformInGround() seen from F. The rates of the tip outputs
+    above (HistoryRecorder uses them) follow from it exactly. */
+    SectionMotion calcSectionMotion(const SimTK::State& state, double x) const;
     /** Location of material point x in Ground, m (Stage::Position). */
     SimTK::Vec3 findPointLocationInGround(const SimTK::State& state, double x) const;
 

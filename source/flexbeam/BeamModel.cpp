@@ -312,6 +312,22 @@ Eigen::Matrix3d BeamModel::sectionRotation(const Eigen::VectorXd& q, double x) c
         .toRotationMatrix();
 }
 
+SectionMotion BeamModel::sectionMotionAt(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                         double x) const {
+    SectionMotion m;
+    m.position = Eigen::Vector3d(x, 0, 0) + displacement(q, x);
+    m.velocity = 0.5 * (displacement(q + qd, x) - displacement(q - qd, x));
+    const double psi = slope(q, x), chi = outOfPlaneSlope(q, x);
+    const Eigen::Matrix3d Rz = Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    const Eigen::Matrix3d Rzy =
+        Rz * Eigen::AngleAxisd(-chi, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    m.rotation = Rzy * Eigen::AngleAxisd(twist(q, x), Eigen::Vector3d::UnitX()).toRotationMatrix();
+    // R_FS = Rz(psi) Ry(-chi) Rx(phi): omega = psi' z + Rz (-chi' y) + Rz Ry (phi' x).
+    m.angularVelocity = slope(qd, x) * Eigen::Vector3d::UnitZ() -
+                        outOfPlaneSlope(qd, x) * Rz.col(1) + twist(qd, x) * Rzy.col(0);
+    return m;
+}
+
 double BeamModel::curvature(const Eigen::VectorXd& q, double x) const {
     const ElementShape sh = mesh_.shapeAt(x);
     return detail::dotRow(sh.idx2, sh.ddn2, q);

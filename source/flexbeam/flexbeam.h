@@ -6,5 +6,6 @@ Umbrella header: the whole public API of flexbeam. */
 #include "flexbeam/BeamMeasure.h"
 #include "flexbeam/BeamModel.h"
 #include "flexbeam/BeamSubsystem.h"
+#include "flexbeam/HistoryRecorder.h"
 #include "flexbeam/Visualization.h"
 #endif
