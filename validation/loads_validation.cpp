@@ -48,20 +48,50 @@ void withStressData(BeamSection& s) {
 
 void runLoads(LoadRun& r, bool stresses) {
     const double rA = r.run.rA;
-    r.run.observe = [&r, rA, stresses](const SimTK::State& s, const Beam& beam,
-                                       const SimTK::MobilizedBody& hub) {
-        const SectionLoads sum = beam.calcSectionLoads(s, 0.0);
-        const SectionLoads disp = beam.calcSectionLoads(s, 0.0, SectionLoadMethod::Displacement);
-        const SimTK::SpatialVec W = beam.calcRootReaction(s);
-        // In the hub frame: the torque about the axis, the force along the
-        // beam's undeformed axis (radial) and across it (tangential).
-        const SimTK::Vec3 F = ~hub.getBodyRotation(s) * W[1];
-        Sample x{s.getTime(), sum.Mz, disp.Mz, sum.N, sum.Vy, disp.Vy, W[0][2], F[0], F[1],
-                 stresses ? beam.calcMaxFibreStress(s).stress : 0.0};
-        r.consistency = std::max(r.consistency, std::abs(W[0][2] - (sum.Mz + rA * sum.Vy)));
-        r.samples.push_back(x);
+    // Loads have no rate: the recorder interpolates them linearly between
+    // the integrator's steps (HistoryRecorder.h), and linear relations among
+    // them, such as the consistency below, hold at every sample.
+    r.run.channels = [stresses](HistoryRecorder& rec, const Beam& beam,
+                                const SimTK::MobilizedBody& hub) {
+        const Beam* b = &beam;
+        const SimTK::MobilizedBody h = hub;
+        auto add = [&](const char* name, const char* unit,
+                       std::function<double(const SimTK::State&)> f) {
+            rec.addChannel(name, unit, std::move(f));
+        };
+        add("Msum", "N m", [b](const SimTK::State& s) { return b->calcSectionLoads(s, 0.0).Mz; });
+        add("Mdisp", "N m", [b](const SimTK::State& s) {
+            return b->calcSectionLoads(s, 0.0, SectionLoadMethod::Displacement).Mz;
+        });
+        add("N", "N", [b](const SimTK::State& s) { return b->calcSectionLoads(s, 0.0).N; });
+        add("Vsum", "N", [b](const SimTK::State& s) { return b->calcSectionLoads(s, 0.0).Vy; });
+        add("Vdisp", "N", [b](const SimTK::State& s) {
+            return b->calcSectionLoads(s, 0.0, SectionLoadMethod::Displacement).Vy;
+        });
+        // The reaction in the hub frame: the torque about the axis, the force
+        // along the beam's undeformed axis (radial) and across it (tangential).
+        add("hubTorque", "N m", [b](const SimTK::State& s) { return b->calcRootReaction(s)[0][2]; });
+        add("hubRadial", "N", [b, h](const SimTK::State& s) {
+            return (~h.getBodyRotation(s) * b->calcRootReaction(s)[1])[0];
+        });
+        add("hubTangential", "N", [b, h](const SimTK::State& s) {
+            return (~h.getBodyRotation(s) * b->calcRootReaction(s)[1])[1];
+        });
+        if (stresses)
+            add("stress", "Pa",
+                [b](const SimTK::State& s) { return b->calcMaxFibreStress(s).stress; });
     };
     const validation::RunResult res = validation::simulate(r.key, r.run);
+    const validation::Series& h = res.series;
+    for (std::size_t k = 0; k < h.t.size(); ++k) {
+        auto at = [&](const char* name) { return h.channel(name)[k]; };
+        const Sample x{h.t[k], at("Msum"), at("Mdisp"), at("N"), at("Vsum"), at("Vdisp"),
+                       at("hubTorque"), at("hubRadial"), at("hubTangential"),
+                       stresses ? at("stress") : 0.0};
+        r.consistency =
+            std::max(r.consistency, std::abs(x.hubTorque - (x.Msum + rA * x.Vsum)));
+        r.samples.push_back(x);
+    }
     r.wall = res.wallSeconds;
     if (res.failed || res.diverged)
         r.error = res.message;

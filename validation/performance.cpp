@@ -236,10 +236,7 @@ int main(int argc, char** argv) {
                 r.options.rayleighStiffness = 1e-3;
                 r.options.modal.enabled = modes > 0;
                 r.options.modal.numModes = modes;
-                r.torque = [](double t) {
-                    return t < 1.0 ? 0.25 * (1 - std::cos(2 * M_PI * t)) : 0.0;
-                };
-                r.breakTimes = {1.0};
+                r.torque = {{0.0, 0.0, 0.25, 1.0}, {1.0, 0.0}};
                 r.dtOut = 0.01;
                 return r;
             };
