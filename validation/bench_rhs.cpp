@@ -14,6 +14,11 @@
 //                           carried body on a Planar (1) / Free (2) mobilizer;
 //                           k = 3: the beam reduced to 3 modes
 //   ThreeLinkChain          three flexible links joined by carried elbows
+//   StateCopy/b             copy of a State realized through Stage::Acceleration:
+//                           b = 0 a bare pinned hub (no flexbeam), b = 1 the same
+//                           hub with one n = 16 beam (flexbeam's share of what
+//                           Simbody's interpolated reports and State snapshots cost);
+//                           b = 2 the bare hub with an empty BeamSubsystem
 //
 // Run: bench_rhs --benchmark_out=rhs.json --benchmark_out_format=json
 #include "flexbeam/flexbeam.h"
@@ -313,5 +318,33 @@ void ThreeLinkChain(benchmark::State& st) {
 BENCHMARK(ThreeLinkChain);
 
 } // namespace
+
+void StateCopy(benchmark::State& st) {
+    if (st.range(0) == 0 || st.range(0) == 2) {
+        SimTK::MultibodySystem system;
+        SimTK::SimbodyMatterSubsystem matter(system);
+        SimTK::GeneralForceSubsystem forces(system);
+        std::unique_ptr<flexbeam::BeamSubsystem> empty;
+        if (st.range(0) == 2) empty = std::make_unique<flexbeam::BeamSubsystem>(system);
+        SimTK::MobilizedBody::Pin hub(matter.Ground(), SimTK::Transform(),
+                                      SimTK::Body::Rigid(SimTK::MassProperties(
+                                          1, SimTK::Vec3(0), SimTK::Inertia(0.6, 0.6, 1.16))),
+                                      SimTK::Transform());
+        SimTK::State s = system.realizeTopology();
+        hub.setRate(s, 3.473);
+        system.realize(s, SimTK::Stage::Acceleration);
+        for (auto _ : st) {
+            SimTK::State copy(s);
+            benchmark::DoNotOptimize(copy.getY());
+        }
+        return;
+    }
+    Model m(1, true, baseOptions(16));
+    for (auto _ : st) {
+        SimTK::State copy(m.state);
+        benchmark::DoNotOptimize(copy.getY());
+    }
+}
+BENCHMARK(StateCopy)->Arg(0)->Arg(1)->Arg(2);
 
 BENCHMARK_MAIN();

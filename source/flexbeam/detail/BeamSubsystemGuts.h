@@ -91,8 +91,14 @@ public:
         double junctionInertia = 0;
     };
     /** Matrices of the coupled solve, kept between realizations so that a
-    right-hand side does not allocate them again. */
+    right-hand side does not allocate them again. Scratch of the Dynamics
+    stage only (nothing in it is read at Acceleration or by an output): a
+    copied State gets an empty one, so that copying a State (Simbody's
+    interpolated reports, snapshots) does not copy it. */
     struct Workspace {
+        Workspace() = default;
+        Workspace(const Workspace&) {}
+        Workspace& operator=(const Workspace&) { return *this; }
         std::vector<std::vector<int>> lambdaAt;
         std::vector<RootKinematics> kinematics;
         Eigen::Matrix<double, 6, Eigen::Dynamic> Q;
