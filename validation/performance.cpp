@@ -124,6 +124,17 @@ int main(int argc, char** argv) {
                 add("modal_k" + std::to_string(k), r,
                     {{"model", "flexbeam"}, {"n", "16"}, {"k", std::to_string(k)}});
             }
+            // A modal beam's other knob: the integrator's accuracy (its steps
+            // are no longer bounded by the samples).
+            for (int k : {1, 2, 3})
+                for (double acc : {1e-4, 1e-5}) {
+                    HubBeamRun r = base(16);
+                    r.accuracy = acc;
+                    r.options.modal.enabled = true;
+                    r.options.modal.numModes = k;
+                    add("modal_k" + std::to_string(k) + "_acc" + num(acc), r,
+                        {{"model", "flexbeam"}, {"n", "16"}, {"k", std::to_string(k)}});
+                }
             for (int N : full ? std::vector<int>{2, 4, 8, 16, 32} : std::vector<int>{2, 4, 8}) {
                 HubBeamRun r = base(4);
                 r.accuracy = 1e-6;
@@ -144,6 +155,25 @@ int main(int argc, char** argv) {
                 // rest on: they get the time they need (m = 16 takes ~20 s).
                 jobs.back().run.maxWallSeconds = full ? 600 : 40;
             }
+        }
+
+        // ---- 2b. Before the recorder: the flexbeam rows of the frontier
+        // again, their histories taken by stepping to every sample (a step
+        // ends at each one), for the before/after table. Same inputs
+        // otherwise. The quick set repeats the modal rows and n = 2, 4 (an FE
+        // beam's steps are shorter than the samples: its cost hardly changes);
+        // the full set every flexbeam row.
+        {
+            std::vector<Job> before;
+            for (const Job& j : jobs)
+                if (j.group.rfind("frontier_ex", 0) == 0 && j.tags.at("model") == "flexbeam" &&
+                    (full || j.key.rfind("modal", 0) == 0 || j.key == "n2" || j.key == "n4")) {
+                    Job b = j;
+                    b.group = "before_ex" + j.group.substr(11);
+                    b.run.stepToEverySample = true;
+                    before.push_back(b);
+                }
+            jobs.insert(jobs.end(), before.begin(), before.end());
         }
 
         // ---- 3a. Spin sweep: hub driven at Omega = r omega_1 --------------
@@ -360,6 +390,37 @@ int main(int argc, char** argv) {
                 std::fflush(stdout);
             });
 
+        // ---- Histories: the recorder against stepTo per sample, side by side -
+        // Example 4.2's frontier row modal_k1 (20 s, 2000 samples), alone on
+        // this thread, alternating the two routes; medians of 7 each.
+        struct Timed {
+            std::vector<double> wall;
+            long steps = 0;
+        } viaRecorder, viaStepTo;
+        {
+            HubBeamRun r = example2(true, DeformationModel::CCM, 16, 20.0);
+            r.accuracy = 1e-6;
+            r.options.modal.enabled = true;
+            r.options.modal.numModes = 1;
+            for (int rep = 0; rep < 7; ++rep)
+                for (bool stepTo : {false, true}) {
+                    HubBeamRun x = r;
+                    x.stepToEverySample = stepTo;
+                    const RunResult res = simulate("histories", x);
+                    Timed& t = stepTo ? viaStepTo : viaRecorder;
+                    t.wall.push_back(res.wallSeconds);
+                    t.steps = res.steps;
+                }
+        }
+        auto median = [](std::vector<double> v) {
+            std::sort(v.begin(), v.end());
+            return v[v.size() / 2];
+        };
+        std::printf("histories: Example 4.2 modal k = 1, 20 s, 2000 samples: recorder %.4f s "
+                    "(%ld steps), stepTo per sample %.4f s (%ld steps), ratio %.3f\n",
+                    median(viaRecorder.wall), viaRecorder.steps, median(viaStepTo.wall),
+                    viaStepTo.steps, median(viaRecorder.wall) / median(viaStepTo.wall));
+
         // ---- JSON -------------------------------------------------------------
         std::map<std::string, const RunResult*> refs;
         for (std::size_t j = 0; j < jobs.size(); ++j)
@@ -367,6 +428,12 @@ int main(int argc, char** argv) {
         std::ofstream js(out / "performance_runs.json");
         js << "{\"reference\": {\"n\": " << refN << ", \"accuracy\": " << num(refAccuracy)
            << ", \"integrator\": \"RungeKuttaMerson\"}, \"omega1_rad_s\": " << num(w1)
+           << ", \"histories\": {\"case\": \"example4.2 modal k = 1, 20 s, 2000 samples, RKM 1e-6\", "
+           << "\"recorder_wall_s\": " << num(median(viaRecorder.wall))
+           << ", \"recorder_steps\": " << viaRecorder.steps
+           << ", \"stepto_wall_s\": " << num(median(viaStepTo.wall))
+           << ", \"stepto_steps\": " << viaStepTo.steps
+           << ", \"repetitions\": " << viaRecorder.wall.size() << "}"
            << ", \"runs\": [\n";
         for (std::size_t j = 0; j < jobs.size(); ++j) {
             const Job& job = jobs[j];
@@ -381,8 +448,8 @@ int main(int argc, char** argv) {
                << ", \"message\": " << quoted(r.message)
                << ", \"max_abs_tip_m\": " << num(maxAbs(r.series.tip));
             for (const auto& [k, v] : job.tags) js << ", " << quoted(k) << ": " << quoted(v);
-            if (job.group.rfind("frontier_ex", 0) == 0) {
-                const RunResult* ref = refs.at("reference_ex" + job.group.substr(11));
+            if (job.group.rfind("frontier_ex", 0) == 0 || job.group.rfind("before_ex", 0) == 0) {
+                const RunResult* ref = refs.at("reference_ex" + job.group.substr(job.group.size() - 1));
                 js << ", \"rms_error_m\": "
                    << num(r.failed || r.diverged ? NAN : rmsTipError(r.series, ref->series));
             }
