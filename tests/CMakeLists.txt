@@ -47,6 +47,12 @@ if(FLEXBEAM_BUILD_EXAMPLES)
                          SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()
 
+# The check of the figures the README quotes from the generated results
+# (validation/check_numbers.py, run by validation/run.sh) can fail.
+add_test(NAME Docs.QuotedFigureCheckCatchesDrift
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_numbers_selftest.sh
+                 ${CMAKE_SOURCE_DIR}/validation/check_numbers.py)
+
 # Every public declaration has a Doxygen comment: the docs target runs with
 # WARN_IF_UNDOCUMENTED and its warning log must stay empty.
 if(TARGET docs)

@@ -176,27 +176,33 @@ void runDroop(DroopRun& run, const Blade& b) {
         const Eigen::VectorXd q0 =
             BandCholesky(m.stiffness()).solve(Eigen::VectorXd(m.inertia().u03 * g[2]));
         beam.setQ(s, toSimTK(q0));
+        // The history through flexbeam::HistoryRecorder, every 20 ms.
+        const double end = b.spinUp + b.hold;
+        const int nOut = int(std::lround(end * 50));
+        flexbeam::HistoryRecorder rec(system);
+        std::vector<double> times;
+        for (int k = 1; k <= nOut; ++k) times.push_back(k / 50.0);
+        rec.setSampleTimes(times);
+        rec.addMobilizerU(hub, 0, "omega", "rad/s");
+        rec.addTipOutOfPlaneDeflection(beam, "flap");
+        rec.addTipDeflection(beam, "lag");
+        rec.addTipTwist(beam, "twist");
         SimTK::RungeKuttaMersonIntegrator integ(system);
         integ.setAccuracy(1e-6);
-        SimTK::TimeStepper ts(system, integ);
-        ts.initialize(s);
-        const double end = b.spinUp + b.hold;
+        integ.initialize(s);
+        rec.run(integ, end);
+        run.t = rec.getTimes();
+        run.omega = rec.getValues(0);
+        run.flap = rec.getValues(1);
+        run.lag = rec.getValues(2);
+        run.twist = rec.getValues(3);
         double sum = 0;
         int count = 0;
-        for (int k = 1; k <= int(std::lround(end * 50)); ++k) {
-            const double tk = k / 50.0;
-            ts.stepTo(tk);
-            const State& st = ts.getState();
-            run.t.push_back(tk);
-            run.omega.push_back(hub.getRate(st));
-            run.flap.push_back(beam.getTipOutOfPlaneDeflection(st));
-            run.lag.push_back(beam.getTipDeflection(st));
-            run.twist.push_back(beam.getTipTwist(st));
-            if (tk > end - 0.5) {
-                sum += run.flap.back();
+        for (std::size_t k = 0; k < run.t.size(); ++k)
+            if (run.t[k] > end - 0.5) {
+                sum += run.flap[k];
                 ++count;
             }
-        }
         run.droop = sum / count;
         run.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     } catch (const std::exception& e) {

@@ -28,6 +28,7 @@ using flexbeam::Beam;
 using flexbeam::BeamOptions;
 using flexbeam::BeamSection;
 using flexbeam::BeamSubsystem;
+using flexbeam::HistoryRecorder;
 using SimTK::MobilizedBody;
 using SimTK::State;
 using SimTK::Transform;
@@ -168,51 +169,74 @@ void runArm(ArmRun& r, const Arm& a) {
             chain2.tipPiece(), Transform(Vec3(chain2.tipOffset, 0, 0)),
             rigid(a.payloadMass, a.payloadInertia), Transform());
     }
-    auto tip1 = [&](const State& s) {
+    // The histories through flexbeam::HistoryRecorder: each link's tip
+    // deflection in its root frame (with its rate), the elbow angle, the
+    // energy and the motion power (no rate: linear between steps).
+    // The rate of a point's y in a frame fixed on `body` (X_BF): its velocity
+    // relative to the body point it passes, in F's axes.
+    auto lateralRate = [](const MobilizedBody& body, const Transform& X_BF,
+                          const MobilizedBody& tipBody, const Vec3& tipStation,
+                          const State& s) {
+        const Vec3 p = tipBody.findStationLocationInGround(s, tipStation);
+        const Vec3 v = tipBody.findStationVelocityInGround(s, tipStation) -
+                       body.findStationVelocityInGround(s, body.findStationAtGroundPoint(s, p));
+        return (~(body.getBodyRotation(s) * X_BF.R()) * v)[1];
+    };
+    HistoryRecorder rec(system);
+    const int nOut = int(std::lround(a.duration / kDtOut));
+    rec.setUniformSampleTimes(0, kDtOut, nOut * kDtOut);
+    if (link1) {
+        rec.addTipDeflection(*link1, "tip1");
+        rec.addTipDeflection(*link2, "tip2");
+    } else {
+        const Vec3 tip1Station(chain1.tipOffset, 0, 0), tip2Station(chain2.tipOffset, 0, 0);
+        rec.addChannel(
+            "tip1", "m",
+            [&](const State& s) {
+                return lateralIn(shoulder.getBodyTransform(s) * X_HF1, chain1.tipInGround(s));
+            },
+            [&, tip1Station](const State& s) {
+                return lateralRate(shoulder, X_HF1, chain1.tipPiece(), tip1Station, s);
+            });
+        rec.addChannel(
+            "tip2", "m",
+            [&](const State& s) {
+                return lateralIn(elbowJoint.getBodyTransform(s) * X_JF2, chain2.tipInGround(s));
+            },
+            [&, tip2Station](const State& s) {
+                return lateralRate(elbowJoint, X_JF2, chain2.tipPiece(), tip2Station, s);
+            });
+    }
+    rec.addMobilizerQ(elbowJoint, 0, "elbow", "rad");
+    rec.addTotalEnergy(system, beams, "energy");
+    rec.addChannel("motion_power", "W",
+                   [&](const State& s) { return matter.calcMotionPower(s); });
+    // The attachment error of the carried elbow and payload at every step end.
+    rec.setStopCondition([&](const State& st) {
         if (link1)
-            return link1->getTipDeflection(s);
-        return lateralIn(shoulder.getBodyTransform(s) * X_HF1, chain1.tipInGround(s));
-    };
-    auto tip2 = [&](const State& s) {
-        if (link2)
-            return link2->getTipDeflection(s);
-        return lateralIn(elbowJoint.getBodyTransform(s) * X_JF2, chain2.tipInGround(s));
-    };
-    auto energy = [&](const State& s) {
-        system.realize(s, SimTK::Stage::Acceleration);
-        return system.calcKineticEnergy(s) + beams.calcKineticEnergy(s) +
-               system.calcPotentialEnergy(s);
-    };
+            for (const Beam* b : {link1.get(), link2.get()})
+                r.maxAttachment =
+                    std::max(r.maxAttachment, b->calcAttachmentError(st, 0).position.norm());
+        return false;
+    });
 
     State s = system.realizeTopology();
     system.realize(s, SimTK::Stage::Position);
     beams.assembleCarriedBodies(s);
     SimTK::RungeKuttaMersonIntegrator integ(system);
     integ.setAccuracy(kAccuracy);
-    integ.setAllowInterpolation(false);
-    SimTK::TimeStepper ts(system, integ);
     try {
-        ts.initialize(s);
-        const double E0 = energy(ts.getState());
-        double prevP = matter.calcMotionPower(ts.getState());
-        const int nOut = int(std::lround(a.duration / kDtOut));
-        for (int k = 0; k <= nOut; ++k) {
-            if (k > 0)
-                ts.stepTo(k * kDtOut);
-            const State& st = ts.getState();
-            r.t.push_back(st.getTime());
-            r.tip1.push_back(tip1(st));
-            r.tip2.push_back(tip2(st));
-            r.elbow.push_back(elbowJoint.getAngle(st));
-            if (link1)
-                for (const Beam* b : {link1.get(), link2.get()})
-                    r.maxAttachment = std::max(
-                        r.maxAttachment, b->calcAttachmentError(st, 0).position.norm());
-            const double E = energy(st), P = matter.calcMotionPower(st);
-            if (k > 0)
-                r.motionWork += 0.5 * kDtOut * (P + prevP);
-            prevP = P;
-            r.energyBudget = std::max(r.energyBudget, std::abs(E - E0 - r.motionWork));
+        integ.initialize(s);
+        rec.run(integ, nOut * kDtOut);
+        r.t = rec.getTimes();
+        r.tip1 = rec.getValues(rec.findChannel("tip1"));
+        r.tip2 = rec.getValues(rec.findChannel("tip2"));
+        r.elbow = rec.getValues(rec.findChannel("elbow"));
+        const std::vector<double>& E = rec.getValues(rec.findChannel("energy"));
+        const std::vector<double>& P = rec.getValues(rec.findChannel("motion_power"));
+        for (std::size_t k = 0; k < E.size(); ++k) {
+            if (k > 0) r.motionWork += 0.5 * kDtOut * (P[k] + P[k - 1]);
+            r.energyBudget = std::max(r.energyBudget, std::abs(E[k] - E[0] - r.motionWork));
         }
     } catch (const std::exception& e) {
         r.error = e.what();

@@ -88,30 +88,26 @@ def main():
 
     # ------------------------------------------------------- 2b. histories
     H = runs.get("histories", {})
-    amp2 = ref["reference_ex2"]["max_abs_tip_m"]
+    side = {h["what"]: h for h in H.get("runs", [])}
 
-    def cheapest(rows):
-        ok = [r for r in rows if r.get("rms_error_m") is not None and not r.get("failed")
-              and r["rms_error_m"] <= 1e-2 * amp2]
-        return min(ok, key=lambda r: r["wall_s"]) if ok else None
-    best_after = cheapest([r for r in frontier if r["case"] == "example4.2_ccm_damped"])
-    best_before = cheapest([r for (c, _), r in before.items() if c == "example4.2_ccm_damped"]
-                           + [r for r in frontier if r["case"] == "example4.2_ccm_damped"
-                              and r["model"] != "flexbeam"])
+    def ratio(h):
+        return h["recorder_wall_s"] / h["stepto_wall_s"] if h and h.get("stepto_wall_s") else None
+    k1 = side.get("modal_k1_acc1e-06")
+    k1_loose = side.get("modal_k1_acc0.0001")
+    best = side.get("best_1pct " + H.get("best_1pct_variant", ""))
     copy_bare = ns(B["StateCopy/0"]) if "StateCopy/0" in B else None
     copy_beam = ns(B["StateCopy/1"]) if "StateCopy/1" in B else None
     copy_empty = ns(B["StateCopy/2"]) if "StateCopy/2" in B else None
     histories = {
         "case": H.get("case"),
-        "recorder_wall_s": H.get("recorder_wall_s"), "recorder_steps": H.get("recorder_steps"),
-        "stepto_wall_s": H.get("stepto_wall_s"), "stepto_steps": H.get("stepto_steps"),
-        "recorder_over_stepto": (H["recorder_wall_s"] / H["stepto_wall_s"])
-        if H.get("stepto_wall_s") else None,
-        "ex42_best_1pct_s": best_after["wall_s"] if best_after else None,
-        "ex42_best_1pct_variant": best_after["variant"] if best_after else None,
-        "ex42_best_1pct_before_s": best_before["wall_s"] if best_before else None,
-        "ex42_best_1pct_before_variant": best_before.get("key", best_before.get("variant"))
-        if best_before else None,
+        "side_by_side": H.get("runs", []),
+        # Example 4.2 modal k = 1 at the frontier row's accuracy (1e-6) and at
+        # 1e-4 (the accuracy of the issue's measurement).
+        "recorder_over_stepto": ratio(k1),
+        "recorder_over_stepto_acc1e-4": ratio(k1_loose),
+        "ex42_best_1pct_variant": H.get("best_1pct_variant"),
+        "ex42_best_1pct_s": best["recorder_wall_s"] if best else None,
+        "ex42_best_1pct_before_s": best["stepto_wall_s"] if best else None,
         "state_copy_ns": {"bare_hub": copy_bare, "hub_beam_n16": copy_beam,
                           "hub_empty_beam_subsystem": copy_empty},
         "state_copy_ratio": copy_beam / copy_bare if copy_bare and copy_beam else None,
@@ -416,19 +412,21 @@ def main():
              "channel's value and rate), without a State copy. Before it, every sample ended a "
              "step (TimeStepper::stepTo per sample). Measured side by side in this run:\n")
     h = histories
-    if h.get("recorder_over_stepto") is not None:
-        L.append(f"- {h['case']}: recorder **{h['recorder_wall_s'] * 1e3:.1f} ms** "
-                 f"({h['recorder_steps']} steps) against stepTo per sample "
-                 f"{h['stepto_wall_s'] * 1e3:.1f} ms ({h['stepto_steps']} steps): ratio "
-                 f"**{h['recorder_over_stepto']:.3f}** (target <= 0.2: "
-                 f"{'met' if h['recorder_over_stepto'] <= 0.2 else 'MISSED'}; medians of "
-                 f"{runs['histories']['repetitions']} alternating runs on one thread).")
-    if h.get("ex42_best_1pct_s") is not None:
-        L.append(f"- Cheapest run of the frontier within 1 % RMS of the amplitude on Example 4.2: "
-                 f"**{h['ex42_best_1pct_variant']}** in **{h['ex42_best_1pct_s'] * 1e3:.1f} ms** "
-                 f"(target <= 30 ms: {'met' if h['ex42_best_1pct_s'] <= 0.030 else 'MISSED'}); "
-                 f"before the recorder: {h['ex42_best_1pct_before_variant']} in "
-                 f"{h['ex42_best_1pct_before_s'] * 1e3:.1f} ms.")
+    for what, label in (("modal_k1_acc1e-06", "the frontier row modal_k1 (RKM 1e-6)"),
+                        ("modal_k1_acc0.0001", "modal_k1 at RKM 1e-4 (the issue's setting)")):
+        x = side.get(what)
+        if x:
+            r_ = ratio(x)
+            L.append(f"- Example 4.2, 1 mode, 20 s, 2000 samples, {label}: recorder "
+                     f"**{x['recorder_wall_s'] * 1e3:.1f} ms** ({x['recorder_steps']} steps) against "
+                     f"stepTo per sample {x['stepto_wall_s'] * 1e3:.1f} ms ({x['stepto_steps']} "
+                     f"steps): ratio **{r_:.3f}** (target <= 0.2: {'met' if r_ <= 0.2 else 'MISSED'}).")
+    if best:
+        L.append(f"- Cheapest run of Example 4.2's frontier within 1 % RMS of the amplitude: "
+                 f"**{h['ex42_best_1pct_variant']}**, alone: **{best['recorder_wall_s'] * 1e3:.1f} ms** "
+                 f"(target <= 30 ms: {'met' if best['recorder_wall_s'] <= 0.030 else 'MISSED'}); the "
+                 f"same run with stepTo per sample {best['stepto_wall_s'] * 1e3:.1f} ms.")
+    L.append(f"  ({h['case']}; the frontier's own wall times are taken two runs at a time.)")
     if h.get("state_copy_ratio") is not None:
         sc = h["state_copy_ns"]
         L.append(f"- Copy of a State realized through Acceleration (bench_rhs StateCopy): bare hub "

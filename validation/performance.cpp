@@ -391,35 +391,72 @@ int main(int argc, char** argv) {
             });
 
         // ---- Histories: the recorder against stepTo per sample, side by side -
-        // Example 4.2's frontier row modal_k1 (20 s, 2000 samples), alone on
-        // this thread, alternating the two routes; medians of 7 each.
-        struct Timed {
-            std::vector<double> wall;
-            long steps = 0;
-        } viaRecorder, viaStepTo;
-        {
-            HubBeamRun r = example2(true, DeformationModel::CCM, 16, 20.0);
-            r.accuracy = 1e-6;
-            r.options.modal.enabled = true;
-            r.options.modal.numModes = 1;
-            for (int rep = 0; rep < 7; ++rep)
-                for (bool stepTo : {false, true}) {
-                    HubBeamRun x = r;
-                    x.stepToEverySample = stepTo;
-                    const RunResult res = simulate("histories", x);
-                    Timed& t = stepTo ? viaStepTo : viaRecorder;
-                    t.wall.push_back(res.wallSeconds);
-                    t.steps = res.steps;
-                }
-        }
+        // Example 4.2 modal k = 1 (20 s, 2000 samples) at the frontier row's
+        // accuracy 1e-6 and at 1e-4, and the cheapest frontier row within 1 %
+        // RMS of the amplitude, each alone on this thread after the pool,
+        // alternating the two routes: medians of 7.
         auto median = [](std::vector<double> v) {
             std::sort(v.begin(), v.end());
             return v[v.size() / 2];
         };
-        std::printf("histories: Example 4.2 modal k = 1, 20 s, 2000 samples: recorder %.4f s "
-                    "(%ld steps), stepTo per sample %.4f s (%ld steps), ratio %.3f\n",
-                    median(viaRecorder.wall), viaRecorder.steps, median(viaStepTo.wall),
-                    viaStepTo.steps, median(viaRecorder.wall) / median(viaStepTo.wall));
+        struct SideBySide {
+            std::string what;
+            double recorder = NAN, stepTo = NAN;
+            long recorderSteps = 0, stepToSteps = 0;
+        };
+        auto sideBySide = [&](const std::string& what, const HubBeamRun& r) {
+            std::vector<double> a, b;
+            SideBySide out;
+            out.what = what;
+            for (int rep = 0; rep < 7; ++rep)
+                for (bool stepTo : {false, true}) {
+                    HubBeamRun x = r;
+                    x.stepToEverySample = stepTo;
+                    x.maxWallSeconds = std::numeric_limits<double>::infinity();
+                    const RunResult res = simulate("histories", x);
+                    (stepTo ? b : a).push_back(res.wallSeconds);
+                    (stepTo ? out.stepToSteps : out.recorderSteps) = res.steps;
+                }
+            out.recorder = median(a);
+            out.stepTo = median(b);
+            std::printf("histories: %s: recorder %.4f s (%ld steps), stepTo per sample %.4f s "
+                        "(%ld steps), ratio %.3f\n",
+                        what.c_str(), out.recorder, out.recorderSteps, out.stepTo,
+                        out.stepToSteps, out.recorder / out.stepTo);
+            std::fflush(stdout);
+            return out;
+        };
+        std::vector<SideBySide> histories;
+        for (double acc : {1e-6, 1e-4}) {
+            HubBeamRun r = example2(true, DeformationModel::CCM, 16, 20.0);
+            r.accuracy = acc;
+            r.options.modal.enabled = true;
+            r.options.modal.numModes = 1;
+            histories.push_back(sideBySide("modal_k1_acc" + num(acc), r));
+        }
+        // The cheapest row of Example 4.2's frontier within 1 % RMS.
+        std::string best1;
+        {
+            const RunResult* ref = nullptr;
+            for (std::size_t j = 0; j < jobs.size(); ++j)
+                if (jobs[j].group == "reference_ex2") ref = &results[j];
+            const double amp = maxAbs(ref->series.tip);
+            double bestWall = INFINITY;
+            std::size_t bestJob = jobs.size();
+            for (std::size_t j = 0; j < jobs.size(); ++j) {
+                if (jobs[j].group != "frontier_ex2" || results[j].failed || results[j].diverged)
+                    continue;
+                const double e = rmsTipError(results[j].series, ref->series);
+                if (e <= 1e-2 * amp && results[j].wallSeconds < bestWall) {
+                    bestWall = results[j].wallSeconds;
+                    bestJob = j;
+                }
+            }
+            if (bestJob < jobs.size()) {
+                best1 = jobs[bestJob].key;
+                histories.push_back(sideBySide("best_1pct " + best1, jobs[bestJob].run));
+            }
+        }
 
         // ---- JSON -------------------------------------------------------------
         std::map<std::string, const RunResult*> refs;
@@ -428,12 +465,14 @@ int main(int argc, char** argv) {
         std::ofstream js(out / "performance_runs.json");
         js << "{\"reference\": {\"n\": " << refN << ", \"accuracy\": " << num(refAccuracy)
            << ", \"integrator\": \"RungeKuttaMerson\"}, \"omega1_rad_s\": " << num(w1)
-           << ", \"histories\": {\"case\": \"example4.2 modal k = 1, 20 s, 2000 samples, RKM 1e-6\", "
-           << "\"recorder_wall_s\": " << num(median(viaRecorder.wall))
-           << ", \"recorder_steps\": " << viaRecorder.steps
-           << ", \"stepto_wall_s\": " << num(median(viaStepTo.wall))
-           << ", \"stepto_steps\": " << viaStepTo.steps
-           << ", \"repetitions\": " << viaRecorder.wall.size() << "}"
+           << ", \"histories\": {\"case\": \"example4.2, 20 s, 2000 samples, each alone after the pool, medians of 7 alternating runs\", \"best_1pct_variant\": " << quoted(best1) << ", \"runs\": [";
+        for (std::size_t i = 0; i < histories.size(); ++i)
+            js << (i ? ", " : "") << "{\"what\": " << quoted(histories[i].what)
+               << ", \"recorder_wall_s\": " << num(histories[i].recorder)
+               << ", \"recorder_steps\": " << histories[i].recorderSteps
+               << ", \"stepto_wall_s\": " << num(histories[i].stepTo)
+               << ", \"stepto_steps\": " << histories[i].stepToSteps << "}";
+        js << "]}"
            << ", \"runs\": [\n";
         for (std::size_t j = 0; j < jobs.size(); ++j) {
             const Job& job = jobs[j];

@@ -279,12 +279,12 @@ Vec3 tipAngles(const Transform& X_FS) {
 double Beam::getTipDeflection(const State& s) const {
     if (getNumPieces() > 1)
         return findTipSectionInRootFrame(s).p()[1];
-    return getModel().displacement(getModel().toFE(guts_->q(s, index_)), getModel().length())[1];
+    return getModel().lateralDisplacement(getModel().toFE(guts_->q(s, index_)), getModel().length())[0];
 }
 double Beam::getTipOutOfPlaneDeflection(const State& s) const {
     if (getNumPieces() > 1)
         return findTipSectionInRootFrame(s).p()[2];
-    return getModel().displacement(getModel().toFE(guts_->q(s, index_)), getModel().length())[2];
+    return getModel().lateralDisplacement(getModel().toFE(guts_->q(s, index_)), getModel().length())[1];
 }
 double Beam::getTipOutOfPlaneSlope(const State& s) const {
     if (getNumPieces() > 1)

@@ -72,6 +72,33 @@ Eigen::Vector3d firstMomentOf(const Ops& ops, const Eigen::VectorXd& x) {
     return {s.value[detail::kCx], s.value[detail::kCy], s.value[detail::kCz]};
 }
 
+// The CCM's foreshortening w_c(x) = -1/2 int_0^x (w2'^2 + w3'^2) (eq. 11) and,
+// with rates qd, its rate -int_0^x (w2' w2'_dot + w3' w3'_dot), by one Gauss
+// pass over the elements up to x (exact: degree 4 per element).
+std::pair<double, double> foreshortening(const BeamMesh& mesh, const Eigen::VectorXd& q,
+                                         const Eigen::VectorXd* qd, double x) {
+    const std::vector<double>& nodes = mesh.nodes();
+    const int eEnd = mesh.elementOf(x);
+    double wc = 0, wcDot = 0;
+    for (int e = 0; e <= eEnd; ++e) {
+        const double a = nodes[e], b = std::min(nodes[e + 1], x);
+        if (b <= a)
+            break;
+        const double h = 0.5 * (b - a);
+        for (int g = 0; g < detail::kGauss; ++g) {
+            const ElementShape sh = mesh.shapeAt(a + h * (1 + detail::kGaussX[g]));
+            const double w = h * detail::kGaussW[g];
+            const double s2 = detail::dotRow(sh.idx2, sh.dn2, q),
+                         s3 = detail::dotRow(sh.idx3, sh.dn2, q);
+            wc -= 0.5 * w * (s2 * s2 + s3 * s3);
+            if (qd)
+                wcDot -= w * (s2 * detail::dotRow(sh.idx2, sh.dn2, *qd) +
+                              s3 * detail::dotRow(sh.idx3, sh.dn2, *qd));
+        }
+    }
+    return {wc, wcDot};
+}
+
 template <class Ops>
 SectionMotion sectionMotionOf(const Ops& ops, const Eigen::VectorXd& x,
                               const Eigen::VectorXd& xd, int j) {
@@ -314,17 +341,30 @@ Eigen::Matrix3d BeamModel::sectionRotation(const Eigen::VectorXd& q, double x) c
 
 SectionMotion BeamModel::sectionMotionAt(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                          double x) const {
+    const ElementShape sh = mesh_.shapeAt(x);
     SectionMotion m;
-    m.position = Eigen::Vector3d(x, 0, 0) + displacement(q, x);
-    m.velocity = 0.5 * (displacement(q + qd, x) - displacement(q - qd, x));
-    const double psi = slope(q, x), chi = outOfPlaneSlope(q, x);
+    m.position = Eigen::Vector3d(x + detail::dotRow(sh.idx1, sh.n1, q),
+                                 detail::dotRow(sh.idx2, sh.n2, q),
+                                 detail::dotRow(sh.idx3, sh.n2, q));
+    m.velocity = Eigen::Vector3d(detail::dotRow(sh.idx1, sh.n1, qd),
+                                 detail::dotRow(sh.idx2, sh.n2, qd),
+                                 detail::dotRow(sh.idx3, sh.n2, qd));
+    if (options_.model == DeformationModel::CCM) {
+        const auto [wc, wcDot] = foreshortening(mesh_, q, &qd, x);
+        m.position[0] += wc;
+        m.velocity[0] += wcDot;
+    }
+    const double psi = detail::dotRow(sh.idx2, sh.dn2, q), chi = detail::dotRow(sh.idx3, sh.dn2, q);
     const Eigen::Matrix3d Rz = Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     const Eigen::Matrix3d Rzy =
         Rz * Eigen::AngleAxisd(-chi, Eigen::Vector3d::UnitY()).toRotationMatrix();
-    m.rotation = Rzy * Eigen::AngleAxisd(twist(q, x), Eigen::Vector3d::UnitX()).toRotationMatrix();
+    m.rotation =
+        Rzy * Eigen::AngleAxisd(detail::dotRow(sh.idx4, sh.n1, q), Eigen::Vector3d::UnitX())
+                  .toRotationMatrix();
     // R_FS = Rz(psi) Ry(-chi) Rx(phi): omega = psi' z + Rz (-chi' y) + Rz Ry (phi' x).
-    m.angularVelocity = slope(qd, x) * Eigen::Vector3d::UnitZ() -
-                        outOfPlaneSlope(qd, x) * Rz.col(1) + twist(qd, x) * Rzy.col(0);
+    m.angularVelocity = detail::dotRow(sh.idx2, sh.dn2, qd) * Eigen::Vector3d::UnitZ() -
+                        detail::dotRow(sh.idx3, sh.dn2, qd) * Rz.col(1) +
+                        detail::dotRow(sh.idx4, sh.n1, qd) * Rzy.col(0);
     return m;
 }
 
@@ -338,28 +378,18 @@ double BeamModel::outOfPlaneCurvature(const Eigen::VectorXd& q, double x) const 
     return detail::dotRow(sh.idx3, sh.ddn2, q);
 }
 
+
 Eigen::Vector3d BeamModel::displacement(const Eigen::VectorXd& q, double x) const {
     const ElementShape sh = mesh_.shapeAt(x);
     double u1 = detail::dotRow(sh.idx1, sh.n1, q);
-    const double u2 = detail::dotRow(sh.idx2, sh.n2, q);
-    const double u3 = detail::dotRow(sh.idx3, sh.n2, q);
-    if (options_.model == DeformationModel::CCM) {
-        // w_c(x) = -1/2 int_0^x (w2'^2 + w3'^2), eq. (11); Gauss exact (degree 4).
-        const std::vector<double>& nodes = mesh_.nodes();
-        const int eEnd = mesh_.elementOf(x);
-        double wc = 0;
-        for (int e = 0; e <= eEnd; ++e) {
-            const double a = nodes[e], b = std::min(nodes[e + 1], x);
-            if (b <= a)
-                break;
-            wc += detail::gaussIntegral(a, b, [&](double s) {
-                const double sl = slope(q, s), so = outOfPlaneSlope(q, s);
-                return sl * sl + so * so;
-            });
-        }
-        u1 -= 0.5 * wc;
-    }
-    return {u1, u2, u3};
+    if (options_.model == DeformationModel::CCM)
+        u1 += foreshortening(mesh_, q, nullptr, x).first;
+    return {u1, detail::dotRow(sh.idx2, sh.n2, q), detail::dotRow(sh.idx3, sh.n2, q)};
+}
+
+Eigen::Vector2d BeamModel::lateralDisplacement(const Eigen::VectorXd& q, double x) const {
+    const ElementShape sh = mesh_.shapeAt(x);
+    return {detail::dotRow(sh.idx2, sh.n2, q), detail::dotRow(sh.idx3, sh.n2, q)};
 }
 
 double BeamModel::divergenceLimit() const {

@@ -196,13 +196,16 @@ public:
     /** FE: the section's rotation R_FS = Rz(psi) Ry(-chi) Rx(phi) at x
     (AttachedBody.h). */
     Eigen::Matrix3d sectionRotation(const Eigen::VectorXd& q, double x) const;
+    /** FE: (u2, u3) at x, m: displacement() without its axial component,
+    O(1) (no foreshortening integral). */
+    Eigen::Vector2d lateralDisplacement(const Eigen::VectorXd& q, double x) const;
     /** FE: pose of the deformed section at x in [0, L] relative to F and its
     rates, in F, for FE coordinates @p q and rates @p qd: the centroid
     (x + u1, u2, u3) and its velocity, R_FS = sectionRotation() and the
     section's angular velocity relative to F. Exact: the lateral field, the
-    slopes and the twist are linear in q and u1 at most quadratic (the CCM's
-    foreshortening), so du/dt is the central difference
-    (u(q + qd) - u(q - qd)) / 2 without truncation. O(elements up to x). */
+    slopes and the twist are linear in q; u1's foreshortening rate is
+    -int_0^x (w2' w2'_dot + w3' w3'_dot), integrated exactly in the same
+    Gauss pass as w_c. O(elements up to x). */
     SectionMotion sectionMotionAt(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                   double x) const;
     /** FE: in-plane curvature w2'' at x, 1/m (linear within each element). */

@@ -29,6 +29,7 @@ Stage::Acceleration and, where it exists, its time derivative. */
 struct HistoryChannel {
     std::string name; ///< CSV column name (no commas)
     std::string unit; ///< SI unit for the CSV header, e.g. "m", "rad/s", "J"
+    /** The quantity at a State (realized through Stage::Acceleration). */
     std::function<double(const SimTK::State&)> value;
     /** d(value)/dt; empty when the quantity has no rate: the recorder then
     interpolates it linearly between step ends (error O(h^2) in the step h,
@@ -38,6 +39,7 @@ struct HistoryChannel {
 
 /** How HistoryRecorder::run() ended. */
 struct HistoryRunResult {
+    /** Why the run ended. */
     enum class End {
         ReachedFinalTime, ///< the integrator reached the requested final time
         /** An event handler terminated the simulation (the beams' divergence
@@ -46,7 +48,7 @@ struct HistoryRunResult {
         Terminated,
         Stopped ///< the stop condition (HistoryRecorder::setStopCondition) asked to stop
     };
-    End end = End::ReachedFinalTime;
+    End end = End::ReachedFinalTime; ///< why the run ended
     /** The time of the last State recorded, s: the final time, or the step
     end where the run stopped or was terminated. */
     double time = 0;
@@ -167,7 +169,9 @@ public:
     sample times before it that were never recorded. */
     HistoryRunResult run(SimTK::Integrator& integrator, double finalTime);
 
+    /** Number of channels. */
     int getNumChannels() const { return int(channels_.size()); }
+    /** Channel @p i (0 <= i < getNumChannels(); else std::invalid_argument). */
     const HistoryChannel& getChannel(int i) const;
     /** Index of the channel called @p name; throws std::invalid_argument if
     there is none. */

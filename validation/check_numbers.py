@@ -1,0 +1,91 @@
+#!/usr/bin/env python3
+"""Checks the figures the README and the design notes quote from generated
+results against those results.
+
+A quoted figure carries a marker right after it:
+
+    ... ratio **0.04**<!-- check performance.json histories.recorder_over_stepto 25% --> ...
+
+The marker names the file in OUT (performance.json, summary.json, ...), the
+path of the value in it (dots; list indices as numbers), an optional factor
+(``*1000`` for ms from s) and the tolerance: relative (``25%``) or absolute
+(``abs 0.002``), chosen as the noise of the figure (run-to-run for wall times
+and benchmark ratios, round-off for deterministic results). The figure is the
+last number before the marker (ignoring ``*``, ``~``, ``≈``, ``×``, ``%``).
+Exits 1 listing every figure that drifted, every marker whose value is
+missing, and 0 otherwise. Usage: check_numbers.py OUT FILE...
+"""
+import json
+import os
+import re
+import sys
+
+MARK = re.compile(r"<!--\s*check\s+(\S+)\s+(\S+?)(\*[0-9.eE+-]+)?\s+(abs\s+)?([0-9.eE+-]+)(%?)\s*-->")
+NUMBER = re.compile(r"[-−]?\d+(?:[.,]\d+)*(?:\s?[eE][-−+]?\d+)?(?:\s?[×x]\s?10\^?[-−]?\d+)?")
+
+
+def parse_number(text):
+    t = text.replace("−", "-").replace(",", "")
+    m = re.match(r"(-?[\d.]+)\s?[×x]\s?10\^?(-?\d+)", t)
+    if m:
+        return float(m.group(1)) * 10 ** int(m.group(2))
+    return float(t.replace(" ", ""))
+
+
+def lookup(data, path):
+    v = data
+    for part in path.split("."):
+        if isinstance(v, list):
+            v = v[int(part)]
+        else:
+            v = v[part]
+    return v
+
+
+def main():
+    if len(sys.argv) < 3:
+        print(__doc__)
+        return 2
+    out, files = sys.argv[1], sys.argv[2:]
+    cache, bad, checked = {}, [], 0
+    for path in files:
+        text = open(path, encoding="utf-8").read()
+        for m in MARK.finditer(text):
+            line = text.count("\n", 0, m.start()) + 1
+            where = f"{os.path.basename(path)}:{line}"
+            source, key, factor, absolute, tol, pct = m.groups()
+            before = re.sub(r"<!--.*?-->", "", text[max(0, m.start() - 80):m.start()], flags=re.S)
+            numbers = NUMBER.findall(before)
+            if not numbers:
+                bad.append(f"{where}: no number before the marker for {source} {key}")
+                continue
+            quoted = parse_number(numbers[-1])
+            if source not in cache:
+                try:
+                    with open(os.path.join(out, source)) as f:
+                        cache[source] = json.load(f)
+                except OSError as e:
+                    bad.append(f"{where}: cannot read {source}: {e}")
+                    cache[source] = None
+            if cache[source] is None:
+                continue
+            try:
+                value = float(lookup(cache[source], key))
+            except (KeyError, IndexError, ValueError, TypeError) as e:
+                bad.append(f"{where}: {source} has no number at {key} ({e!r})")
+                continue
+            if factor:
+                value *= float(factor[1:])
+            allowed = float(tol) / 100 * abs(value) if pct else float(tol)
+            checked += 1
+            if abs(quoted - value) > allowed:
+                bad.append(f"{where}: quotes {quoted:g} for {source} {key}, generated "
+                           f"{value:.6g} (allowed ±{allowed:.3g})")
+    for b in bad:
+        print("check_numbers: " + b)
+    print(f"check_numbers: {checked} quoted figures checked, {len(bad)} problems")
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
