@@ -6,7 +6,8 @@
 // energy budget, and checks at the end that the work done by the motor equals
 // the energy gained plus the energy dissipated.
 //
-// Usage: spinning_hub [--visualize]   (the Visualizer needs a display)
+// Usage: spinning_hub [--visualize] [--csv FILE]   (the Visualizer needs a display;
+// --csv writes the history: t, tip, hub rate, energy, powers, with units)
 #include "flexbeam/flexbeam.h"
 
 #include <Simbody.h>
@@ -39,7 +40,8 @@ private:
 
 int main(int argc, char** argv) {
     try {
-        const bool visualize = argc > 1 && std::strcmp(argv[1], "--visualize") == 0;
+        bool visualize = false;
+        for (int i = 1; i < argc; ++i) visualize = visualize || std::strcmp(argv[i], "--visualize") == 0;
 
         // 1. An ordinary Simbody model: matter, forces, a hub on a pin.
         MultibodySystem system;
@@ -70,46 +72,49 @@ int main(int argc, char** argv) {
         const Visualizer* viz =
             visualize ? flexbeam::openVisualizer(system, 1.0 / 30, &std::cerr) : nullptr;
 
-        // 3. Any Simbody integrator integrates hub and beam together.
+        // 3. Any Simbody integrator integrates hub and beam together; the
+        //    history is taken between its own steps (flexbeam::HistoryRecorder:
+        //    no step ends at a sample, no State is copied).
         State state = system.realizeTopology();
         RungeKuttaMersonIntegrator integ(system);
         integ.setAccuracy(1e-6);
-        TimeStepper ts(system, integ);
         if (viz)
             flexbeam::frameCamera(*viz, state);
-        ts.initialize(state);
+        flexbeam::HistoryRecorder rec(system);
+        const Real dt = 0.001, duration = 8.0;
+        rec.setUniformSampleTimes(0, dt, duration);
+        const int tip = rec.addTipDeflection(beam, "tip");
+        const int rate = rec.addMobilizerU(hub, 0, "hub_rate", "rad/s");
+        const int energy = rec.addTotalEnergy(system, beams, "energy");
+        const int power = rec.addChannel("motor_power", "W", [&](const State& s) {
+            return motorTorque(s.getTime()) * hub.getRate(s);
+        });
+        const int diss = rec.addChannel("dissipated_power", "W", [&](const State& s) {
+            return beams.calcDissipatedPower(s);
+        });
+        integ.initialize(state);
+        rec.run(integ, duration);
+        if (argc > 2 && std::strcmp(argv[argc - 2], "--csv") == 0) rec.writeCsv(argv[argc - 1]);
 
-        auto energy = [&](const State& s) {
-            system.realize(s, Stage::Dynamics);
-            return system.calcKineticEnergy(s) + beams.calcKineticEnergy(s) +
-                   system.calcPotentialEnergy(s);
-        };
-        const Real E0 = energy(ts.getState());
-        Real work = 0, dissipated = 0, lastPower = 0, lastDiss = 0;
-        const Real dt = 0.001;
+        // Trapezoidal accumulation of the motor's work and the dissipation.
+        const std::vector<double>& t = rec.getTimes();
+        const Real E0 = rec.getValues(energy).front();
+        Real work = 0, dissipated = 0;
         std::printf("   t [s]  tip [mm]  hub rate [rad/s]  energy [J]\n");
-        for (int k = 1; k <= 8000; ++k) {
-            ts.stepTo(k * dt);
-            const State& s = ts.getState();
-            // Trapezoidal accumulation of the motor's work and the dissipation.
-            const Real power = motorTorque(s.getTime()) * hub.getRate(s);
-            system.realize(s, Stage::Velocity);
-            const Real diss = beams.calcDissipatedPower(s);
-            work += 0.5 * dt * (power + lastPower);
-            dissipated += 0.5 * dt * (diss + lastDiss);
-            lastPower = power;
-            lastDiss = diss;
+        for (std::size_t k = 1; k < t.size(); ++k) {
+            work += 0.5 * dt * (rec.getValues(power)[k] + rec.getValues(power)[k - 1]);
+            dissipated += 0.5 * dt * (rec.getValues(diss)[k] + rec.getValues(diss)[k - 1]);
             if (k % 500 == 0)
-                std::printf("%8.3f %9.3f %17.4f %11.5f\n", s.getTime(),
-                            1000 * beam.getTipDeflection(s), hub.getRate(s), energy(s));
+                std::printf("%8.3f %9.3f %17.4f %11.5f\n", t[k], 1000 * rec.getValues(tip)[k],
+                            rec.getValues(rate)[k], rec.getValues(energy)[k]);
         }
-        const Real gained = energy(ts.getState()) - E0;
+        const Real gained = rec.getValues(energy).back() - E0;
         const Real imbalance = std::abs(work - gained - dissipated);
         std::printf("motor work %.6f J = energy gained %.6f J + dissipated %.6f J "
                     "(imbalance %.1e J)\n",
                     work, gained, dissipated, imbalance);
-        // Trapezoid on 1 ms samples: the imbalance is quadrature error, ~1e-6 of the
-        // work.
+        // Trapezoid on 1 ms samples (powers interpolated linearly between the
+        // integrator's steps): the imbalance is quadrature error, ~1e-6 of the work.
         return imbalance < 1e-4 * work ? 0 : 1;
     } catch (const std::exception& e) {
         std::cerr << "spinning_hub: " << e.what() << "\n";

@@ -145,6 +145,7 @@ struct DroopRun {
     std::vector<double> t, omega, flap, lag, twist;
     double droop = 0, wall = 0, ode = 0;
     std::string error;
+    std::string diverged; // the divergence stop's message (the TLM above its critical rate)
 };
 
 void runDroop(DroopRun& run, const Blade& b) {
@@ -190,7 +191,14 @@ void runDroop(DroopRun& run, const Blade& b) {
         SimTK::RungeKuttaMersonIntegrator integ(system);
         integ.setAccuracy(1e-6);
         integ.initialize(s);
-        rec.run(integ, end);
+        const flexbeam::HistoryRunResult res = rec.run(integ, end);
+        // A run the divergence stop ends is a result (the TLM spun above its
+        // critical lag rate diverges in plane), reported as such.
+        if (res.end != flexbeam::HistoryRunResult::End::ReachedFinalTime) {
+            run.diverged = beams.getDivergenceMessage();
+            if (run.diverged.empty())
+                run.error = "stopped at t = " + std::to_string(res.time) + " s";
+        }
         run.t = rec.getTimes();
         run.omega = rec.getValues(0);
         run.flap = rec.getValues(1);
@@ -203,7 +211,7 @@ void runDroop(DroopRun& run, const Blade& b) {
                 sum += run.flap[k];
                 ++count;
             }
-        run.droop = sum / count;
+        run.droop = count ? sum / count : NAN;
         run.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     } catch (const std::exception& e) {
         run.error = e.what();
@@ -405,16 +413,22 @@ int main(int argc, char** argv) {
                   << r.twist[k] << "\n";
             const double err = r.droop / r.ode - 1;
             if (r.model == DeformationModel::CCM)
-                worstDroop = std::max(worstDroop, std::abs(err));
-            std::printf("   %-8s Omega %4.0f rad/s (T = %.2f): droop %.6f, ODE %.6f (%+.2e); "
-                        "wall %.1f s\n",
-                        r.key.c_str(), r.Omega,
-                        r.Omega * std::sqrt(blade.rho * std::pow(blade.L, 4) / blade.EIflap),
-                        r.droop, r.ode, err, r.wall);
+                worstDroop = std::max(worstDroop, r.diverged.empty() ? std::abs(err) : INFINITY);
+            if (r.diverged.empty())
+                std::printf("   %-8s Omega %4.0f rad/s (T = %.2f): droop %.6f, ODE %.6f (%+.2e); "
+                            "wall %.1f s\n",
+                            r.key.c_str(), r.Omega,
+                            r.Omega * std::sqrt(blade.rho * std::pow(blade.L, 4) / blade.EIflap),
+                            r.droop, r.ode, err, r.wall);
+            else
+                std::printf("   %-8s Omega %4.0f rad/s: DIVERGED (%s); wall %.1f s\n",
+                            r.key.c_str(), r.Omega, r.diverged.c_str(), r.wall);
             j << "    {\"key\": \"" << r.key << "\", \"model\": \""
               << (r.model == DeformationModel::CCM ? "CCM" : "TLM")
               << "\", \"Omega\": " << r.Omega << ", \"droop\": " << num(r.droop)
-              << ", \"ode\": " << num(r.ode) << ", \"wall_s\": " << num(r.wall) << "}"
+              << ", \"ode\": " << num(r.ode) << ", \"wall_s\": " << num(r.wall)
+              << ", \"end_time_s\": " << num(r.t.empty() ? NAN : r.t.back())
+              << ", \"diverged\": \"" << r.diverged << "\"}"
               << (i + 1 < runs.size() ? ",\n" : "\n");
         }
         j << "  ], \"worst_ccm\": " << num(worstDroop) << "},\n";

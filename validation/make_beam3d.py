@@ -142,12 +142,23 @@ def main():
     L.append("|---|---|---|---|---|")
     for c in ccm:
         t_ = next(r for r in tlm if r["Omega"] == c["Omega"])
+        tlm_text = (f"{t_['droop']:.6f}" if not t_.get("diverged") else
+                    f"diverged at t = {t_['end_time_s']:.2f} s")
         L.append(f"| {c['Omega']:g} | {c['droop']:.6f} | {c['ode']:.6f} | "
-                 f"{c['droop'] / c['ode'] - 1:+.1e} | {t_['droop']:.6f} |")
+                 f"{c['droop'] / c['ode'] - 1:+.1e} | {tlm_text} |")
     L.append("")
+    gone = [r for r in tlm if r.get("diverged")]
+    gone_rates = ", ".join(f"{r['Omega']:g}" for r in gone)
     L.append(
-        f"The CCM follows the stiffening to {d['worst_ccm']:.1e}; the TLM droops as much at 30 "
-        "rad/s as at rest.\n")
+        f"The CCM follows the stiffening to {d['worst_ccm']:.1e}; the TLM droops as much as at "
+        "rest wherever it stays bounded"
+        + ("" if not gone else
+           f", and at {gone_rates} "
+           "rad/s it diverges (the divergence stop's message: "
+           f"\"{gone[0]['diverged']}\"). Until the histories were taken with the recorder, "
+           "this run's divergence stop went unnoticed: the driver kept reading the stopped "
+           "state and reported its droop")
+        + ".\n")
     L.append("![spin-up droop](figures/fig_3d_droop.png)\n")
     publish(out, L, "beam3d", {
         "worst_flap_vs_wright": fr["worst_flap"],
