@@ -54,7 +54,11 @@ int main(int argc, char** argv) {
         std::filesystem::create_directories(out);
         std::vector<Job> jobs;
         const int refN = full ? 64 : 16;
-        const double refAccuracy = full ? 1e-10 : 1e-8;
+        // The quick reference at RKM 1e-7: on the first 2 s of Example 4.2 (n = 16)
+        // it differs from 1e-8 by 1.7e-10 m RMS (1e-8 from 1e-9: 2.7e-11 m),
+        // over 3000x below the smallest error the quick frontier resolves
+        // (6e-7 m, modal k = 8), at 0.63x the steps of 1e-8.
+        const double refAccuracy = full ? 1e-10 : 1e-7;
         // Wall seconds per run (not the references): an integrator that crawls
         // is reported as such once it has used this much.
         const double budget = full ? 600 : 10;
