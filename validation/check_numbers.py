@@ -7,7 +7,8 @@ A quoted figure carries a marker right after it:
     ... ratio **0.04**<!-- check performance.json histories.recorder_over_stepto 25% --> ...
 
 The marker names the file in OUT (performance.json, summary.json, ...), the
-path of the value in it (dots; list indices as numbers), an optional factor
+path of the value in it (dots; list indices as numbers; ``list[field=value]``
+for the first element of a list with that field; ``{key.with.dots}``), an optional factor
 (``*1000`` for ms from s) and the tolerance: relative (``25%``) or absolute
 (``abs 0.002``), chosen as the noise of the figure (run-to-run for wall times
 and benchmark ratios, round-off for deterministic results). The figure is the
@@ -33,9 +34,18 @@ def parse_number(text):
 
 
 def lookup(data, path):
+    """Path parts are keys, list indices, or key[field=value,...]: the first
+    element of the list at key whose fields have those values."""
     v = data
-    for part in path.split("."):
-        if isinstance(v, list):
+    for part in re.findall(r"\{[^}]*\}|[^.\[{]+(?:\[[^\]]*\])?", path):
+        m = re.fullmatch(r"([^\[]+)\[([^\]]*)\]", part)
+        if part.startswith("{"):  # a key with dots in it
+            v = v[part[1:-1]]
+        elif m:
+            want = dict(kv.split("=", 1) for kv in m.group(2).split(","))
+            v = next(x for x in v[m.group(1)]
+                     if all(str(x.get(k)) == w for k, w in want.items()))
+        elif isinstance(v, list):
             v = v[int(part)]
         else:
             v = v[part]
@@ -71,7 +81,7 @@ def main():
                 continue
             try:
                 value = float(lookup(cache[source], key))
-            except (KeyError, IndexError, ValueError, TypeError) as e:
+            except (KeyError, IndexError, ValueError, TypeError, StopIteration) as e:
                 bad.append(f"{where}: {source} has no number at {key} ({e!r})")
                 continue
             if factor:

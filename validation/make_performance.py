@@ -94,7 +94,7 @@ def main():
         return h["recorder_wall_s"] / h["stepto_wall_s"] if h and h.get("stepto_wall_s") else None
     k1 = side.get("modal_k1_acc1e-06")
     k1_loose = side.get("modal_k1_acc0.0001")
-    best = side.get("best_1pct " + H.get("best_1pct_variant", ""))
+    best1 = side.get("best_1pct " + H.get("best_1pct_variant", ""))
     copy_bare = ns(B["StateCopy/0"]) if "StateCopy/0" in B else None
     copy_beam = ns(B["StateCopy/1"]) if "StateCopy/1" in B else None
     copy_empty = ns(B["StateCopy/2"]) if "StateCopy/2" in B else None
@@ -106,8 +106,8 @@ def main():
         "recorder_over_stepto": ratio(k1),
         "recorder_over_stepto_acc1e-4": ratio(k1_loose),
         "ex42_best_1pct_variant": H.get("best_1pct_variant"),
-        "ex42_best_1pct_s": best["recorder_wall_s"] if best else None,
-        "ex42_best_1pct_before_s": best["stepto_wall_s"] if best else None,
+        "ex42_best_1pct_s": best1["recorder_wall_s"] if best1 else None,
+        "ex42_best_1pct_before_s": best1["stepto_wall_s"] if best1 else None,
         "state_copy_ns": {"bare_hub": copy_bare, "hub_beam_n16": copy_beam,
                           "hub_empty_beam_subsystem": copy_empty},
         "state_copy_ratio": copy_beam / copy_bare if copy_bare and copy_beam else None,
@@ -421,11 +421,11 @@ def main():
                      f"**{x['recorder_wall_s'] * 1e3:.1f} ms** ({x['recorder_steps']} steps) against "
                      f"stepTo per sample {x['stepto_wall_s'] * 1e3:.1f} ms ({x['stepto_steps']} "
                      f"steps): ratio **{r_:.3f}** (target <= 0.2: {'met' if r_ <= 0.2 else 'MISSED'}).")
-    if best:
+    if best1:
         L.append(f"- Cheapest run of Example 4.2's frontier within 1 % RMS of the amplitude: "
-                 f"**{h['ex42_best_1pct_variant']}**, alone: **{best['recorder_wall_s'] * 1e3:.1f} ms** "
-                 f"(target <= 30 ms: {'met' if best['recorder_wall_s'] <= 0.030 else 'MISSED'}); the "
-                 f"same run with stepTo per sample {best['stepto_wall_s'] * 1e3:.1f} ms.")
+                 f"**{h['ex42_best_1pct_variant']}**, alone: **{best1['recorder_wall_s'] * 1e3:.1f} ms** "
+                 f"(target <= 30 ms: {'met' if best1['recorder_wall_s'] <= 0.030 else 'MISSED'}); the "
+                 f"same run with stepTo per sample {best1['stepto_wall_s'] * 1e3:.1f} ms.")
     L.append(f"  ({h['case']}; the frontier's own wall times are taken two runs at a time.)")
     if h.get("state_copy_ratio") is not None:
         sc = h["state_copy_ns"]

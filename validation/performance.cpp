@@ -131,7 +131,7 @@ int main(int argc, char** argv) {
             // A modal beam's other knob: the integrator's accuracy (its steps
             // are no longer bounded by the samples).
             for (int k : {1, 2, 3})
-                for (double acc : {1e-4, 1e-5}) {
+                for (double acc : {1e-3, 1e-4, 1e-5}) {
                     HubBeamRun r = base(16);
                     r.accuracy = acc;
                     r.options.modal.enabled = true;

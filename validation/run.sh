@@ -120,6 +120,13 @@ if [ "$paper_only" -eq 0 ]; then
     "$py" "$root/validation/make_performance.py" "$out"
 fi
 took[$current]=$((SECONDS - step_start))
+# The figures the README and the design notes quote from this run's
+# performance.json and summary.json (marked <!-- check ... -->) must still
+# hold: they are quick-set figures, so only the quick set checks them.
+if [ "$paper_only" -eq 0 ] && [ "$set_name" = quick ]; then
+    "$py" "$root/validation/check_numbers.py" "$out" "$root/README.md" "$root/source/DESIGN.md" ||
+        status=1
+fi
 # The estimates of the next run: only a run of every step can give them.
 [ "$paper_only" -eq 0 ] && echo "${took[*]}" > "$timing"
 echo "validation: $set_name set done in $((SECONDS - start_all)) s (steps: ${took[*]} s)"

@@ -8,11 +8,13 @@ dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 cat > "$dir/performance.json" <<'JSON'
 {"histories": {"recorder_over_stepto": 0.041, "ex42_best_1pct_s": 0.0123},
- "rhs": {"n": [4, 8, 16]}}
+ "rhs": {"n": [4, 8, 16]},
+ "frontier": [{"variant": "n4", "case": "a", "wall_s": 3.5}, {"variant": "n4", "case": "b", "wall_s": 1.25}]}
 JSON
 cat > "$dir/good.md" <<'MD'
 ratio **0.04**<!-- check performance.json histories.recorder_over_stepto 25% -->,
-in 12 ms<!-- check performance.json histories.ex42_best_1pct_s*1000 abs 1 -->, n = 16<!-- check performance.json rhs.n.2 0% -->.
+in 12 ms<!-- check performance.json histories.ex42_best_1pct_s*1000 abs 1 -->, n = 16<!-- check performance.json rhs.n.2 0% -->,
+case b in 1.25 s<!-- check performance.json frontier[variant=n4,case=b].wall_s 1% -->.
 MD
 cat > "$dir/bad.md" <<'MD'
 ratio **0.06**<!-- check performance.json histories.recorder_over_stepto 25% -->
@@ -23,7 +25,7 @@ fail=0
 if ! /usr/bin/python3 "$checker" "$dir" "$dir/good.md" > "$dir/good.log"; then
     echo "FAIL: figures within their tolerance were rejected"; cat "$dir/good.log"; fail=1
 fi
-grep -q "3 quoted figures checked, 0 problems" "$dir/good.log" || { echo "FAIL: good.log"; cat "$dir/good.log"; fail=1; }
+grep -q "4 quoted figures checked, 0 problems" "$dir/good.log" || { echo "FAIL: good.log"; cat "$dir/good.log"; fail=1; }
 if /usr/bin/python3 "$checker" "$dir" "$dir/bad.md" > "$dir/bad.log"; then
     echo "FAIL: drifted figures passed"; fail=1
 fi
