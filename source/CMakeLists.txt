@@ -20,6 +20,7 @@ add_library(flexbeam
     flexbeam/BeamMeasure.cpp
     flexbeam/Visualization.cpp
     flexbeam/HistoryRecorder.cpp
+    flexbeam/Integrators.cpp
 )
 add_library(flexbeam::flexbeam ALIAS flexbeam)
 target_include_directories(flexbeam PUBLIC

@@ -24,20 +24,6 @@ using SimTK::Vec3;
 
 namespace {
 
-std::unique_ptr<SimTK::Integrator> makeIntegrator(const std::string& name,
-                                                  SimTK::MultibodySystem& system) {
-    if (name == "RungeKuttaMerson")
-        return std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system);
-    if (name == "RungeKutta3") return std::make_unique<SimTK::RungeKutta3Integrator>(system);
-    if (name == "RungeKuttaFeldberg")
-        return std::make_unique<SimTK::RungeKuttaFeldbergIntegrator>(system);
-    if (name == "CPodes") return std::make_unique<SimTK::CPodesIntegrator>(system);
-    if (name == "SemiExplicitEuler2")
-        return std::make_unique<SimTK::SemiExplicitEuler2Integrator>(system);
-    if (name == "Verlet") return std::make_unique<SimTK::VerletIntegrator>(system);
-    throw std::invalid_argument(name);
-}
-
 enum class Kind { FeCcm, ModalCcm, FeTlm, Carried };
 
 // Example 4.2's beam (n = 8) released from its static tip-load shape on a
@@ -213,15 +199,15 @@ TEST(HistoryRecorder, EqualsTheRunSteppedToEverySampleForEveryModel) {
 
 TEST(HistoryRecorder, WorksWithEverySimbodyIntegrator) {
     const double dt = 0.01, T = 1.0;
-    for (const char* name : {"RungeKuttaMerson", "RungeKutta3", "RungeKuttaFeldberg", "CPodes",
-                             "SemiExplicitEuler2", "Verlet"}) {
+    ASSERT_EQ(integratorNames().size(), 6u);
+    for (const std::string& name : integratorNames()) {
         Scene sc(Kind::ModalCcm);
         const double acc = 1e-6;
         const Histories a = recorded(sc, name, acc, dt, T);
         const Histories b = steppedTo(sc, name, acc, dt, T);
         for (std::size_t i = 0; i < a.size(); ++i) {
             const double d = relDiff(a, b, i);
-            std::printf("%s channel %zu: %.2e of the range\n", name, i, d);
+            std::printf("%s channel %zu: %.2e of the range\n", name.c_str(), i, d);
             EXPECT_LT(d, 10 * acc) << name << " channel " << i;
         }
     }
@@ -501,6 +487,8 @@ TEST(HistoryRecorder, RejectsBadInput) {
     EXPECT_NE(msg([&] { r.addSectionLoad(*sc.m->beam, 1.0, 6, "m"); }).find("component = 6"),
               std::string::npos);
     EXPECT_NE(msg([&] { r.findChannel("nothing"); }).find("'nothing'"), std::string::npos);
+    EXPECT_NE(msg([&] { makeIntegrator("Euler", sc.m->system); }).find("name = 'Euler'"),
+              std::string::npos);
     SimTK::RungeKuttaMersonIntegrator integ(sc.m->system);
     sc.s.setTime(1.0);
     integ.initialize(sc.s);

@@ -7,5 +7,6 @@ Umbrella header: the whole public API of flexbeam. */
 #include "flexbeam/BeamModel.h"
 #include "flexbeam/BeamSubsystem.h"
 #include "flexbeam/HistoryRecorder.h"
+#include "flexbeam/Integrators.h"
 #include "flexbeam/Visualization.h"
 #endif

@@ -93,19 +93,6 @@ private:
 
 } // namespace
 
-std::unique_ptr<SimTK::Integrator> makeIntegrator(const std::string& name,
-                                                  SimTK::MultibodySystem& system) {
-    if (name == "RungeKuttaMerson") return std::make_unique<SimTK::RungeKuttaMersonIntegrator>(system);
-    if (name == "RungeKutta3") return std::make_unique<SimTK::RungeKutta3Integrator>(system);
-    if (name == "RungeKuttaFeldberg")
-        return std::make_unique<SimTK::RungeKuttaFeldbergIntegrator>(system);
-    if (name == "CPodes") return std::make_unique<SimTK::CPodesIntegrator>(system);
-    if (name == "SemiExplicitEuler2")
-        return std::make_unique<SimTK::SemiExplicitEuler2Integrator>(system);
-    if (name == "Verlet") return std::make_unique<SimTK::VerletIntegrator>(system);
-    throw std::invalid_argument("unknown integrator '" + name + "'");
-}
-
 RunResult simulate(const std::string& key, const HubBeamRun& r) {
     const auto wall0 = std::chrono::steady_clock::now();
     SimTK::MultibodySystem system;

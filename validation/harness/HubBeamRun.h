@@ -74,9 +74,6 @@ struct HubBeamRun {
     std::function<void(HistoryRecorder&, const Beam&, const SimTK::MobilizedBody& hub)> channels;
 };
 
-std::unique_ptr<SimTK::Integrator> makeIntegrator(const std::string& name,
-                                                  SimTK::MultibodySystem& system);
-
 // Runs r; never throws for a failed integration (failed/diverged + message).
 RunResult simulate(const std::string& key, const HubBeamRun& r);
 
