@@ -286,6 +286,16 @@ double Beam::getTipOutOfPlaneDeflection(const State& s) const {
         return findTipSectionInRootFrame(s).p()[2];
     return getModel().lateralDisplacement(getModel().toFE(guts_->q(s, index_)), getModel().length())[1];
 }
+double Beam::getTipDeflectionRate(const State& s) const {
+    if (getNumPieces() > 1)
+        return calcSectionMotion(s, getLength()).velocity[1];
+    return getModel().lateralDisplacement(getModel().toFE(guts_->qd(s, index_)), getModel().length())[0];
+}
+double Beam::getTipOutOfPlaneDeflectionRate(const State& s) const {
+    if (getNumPieces() > 1)
+        return calcSectionMotion(s, getLength()).velocity[2];
+    return getModel().lateralDisplacement(getModel().toFE(guts_->qd(s, index_)), getModel().length())[1];
+}
 double Beam::getTipOutOfPlaneSlope(const State& s) const {
     if (getNumPieces() > 1)
         return tipAngles(findTipSectionInRootFrame(s))[1];

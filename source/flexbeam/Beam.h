@@ -169,6 +169,11 @@ public:
     double getTipDeflection(const SimTK::State& state) const;
     /** Out-of-plane tip deflection u3(L) (along z_F), m; 0 for a planar beam. */
     double getTipOutOfPlaneDeflection(const SimTK::State& state) const;
+    /** d/dt of getTipDeflection(), m/s (Stage::Velocity): O(1) for a single
+    piece (the lateral field is linear in q), calcSectionMotion() otherwise. */
+    double getTipDeflectionRate(const SimTK::State& state) const;
+    /** d/dt of getTipOutOfPlaneDeflection(), m/s (as getTipDeflectionRate()). */
+    double getTipOutOfPlaneDeflectionRate(const SimTK::State& state) const;
     /** Axial tip displacement u1(L) in F (includes the foreshortening in the
     CCM), m. */
     double getTipAxialDisplacement(const SimTK::State& state) const;

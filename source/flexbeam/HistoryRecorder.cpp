@@ -122,12 +122,12 @@ int HistoryRecorder::addChannel(std::string name, std::string unit,
 int HistoryRecorder::addTipDeflection(const Beam& b, std::string name) {
     return addChannel(
         std::move(name), "m", [&b](const State& s) { return b.getTipDeflection(s); },
-        [&b](const State& s) { return b.calcSectionMotion(s, b.getLength()).velocity[1]; });
+        [&b](const State& s) { return b.getTipDeflectionRate(s); });
 }
 int HistoryRecorder::addTipOutOfPlaneDeflection(const Beam& b, std::string name) {
     return addChannel(
         std::move(name), "m", [&b](const State& s) { return b.getTipOutOfPlaneDeflection(s); },
-        [&b](const State& s) { return b.calcSectionMotion(s, b.getLength()).velocity[2]; });
+        [&b](const State& s) { return b.getTipOutOfPlaneDeflectionRate(s); });
 }
 int HistoryRecorder::addTipAxialDisplacement(const Beam& b, std::string name) {
     return addChannel(
