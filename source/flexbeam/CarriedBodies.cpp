@@ -3,6 +3,7 @@
 // the assembly of carried bodies onto their sections.
 #include "flexbeam/SimbodyEigen.h"
 #include "flexbeam/detail/BeamSubsystemGuts.h"
+#include "flexbeam/detail/Format.h"
 
 #include <algorithm>
 #include <functional>
@@ -64,12 +65,7 @@ AttachedBody attachedBodyOf(const SimTK::MassProperties& mp, double station,
     return a;
 }
 
-std::string str(double v) {
-    std::ostringstream os;
-    os.precision(10);
-    os << v;
-    return os.str();
-}
+std::string str(double v) { return detail::formatNumber(v); }
 
 } // namespace
 

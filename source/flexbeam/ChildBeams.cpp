@@ -6,6 +6,7 @@
 // the one coupled solve (Coupling.cpp).
 #include "flexbeam/SimbodyEigen.h"
 #include "flexbeam/detail/BeamSubsystemGuts.h"
+#include "flexbeam/detail/Format.h"
 
 #include <algorithm>
 #include <cmath>
@@ -21,12 +22,7 @@ using SimTK::Vec3;
 
 namespace {
 
-std::string str(double v) {
-    std::ostringstream os;
-    os.precision(10);
-    os << v;
-    return os.str();
-}
+std::string str(double v) { return detail::formatNumber(v); }
 
 // Whether R turns about z only (R e_z = e_z).
 bool turnsAboutZ(const Rotation& R) {

@@ -2,6 +2,7 @@
 
 #include "flexbeam/Beam.h"
 #include "flexbeam/BeamSubsystem.h"
+#include "flexbeam/detail/Format.h"
 
 #include <Simbody.h>
 #include <cmath>
@@ -15,12 +16,7 @@ using SimTK::State;
 
 namespace {
 
-std::string str(double v) {
-    std::ostringstream os;
-    os.precision(17);
-    os << v;
-    return os.str();
-}
+std::string str(double v) { return detail::formatNumber(v, 17); }
 
 // The tip section's angles (psi, chi, phi) relative to F and their rates,
 // from R_FS = Rz(psi) Ry(-chi) Rx(phi) and the section's angular velocity
