@@ -68,5 +68,19 @@ addRigidFiniteElementChain(SimTK::GeneralForceSubsystem& forces,
     return c;
 }
 
+// d/dt of the y coordinate, in a frame F fixed on `body` (R_BF: F's axes in
+// the body), of station `station` of `pointBody`: its velocity relative to the
+// body point it passes, in F's axes (the tip-deflection rate of a chain).
+inline double lateralRateInFrame(const SimTK::State& s, const SimTK::MobilizedBody& body,
+                                 const SimTK::Rotation& R_BF,
+                                 const SimTK::MobilizedBody& pointBody,
+                                 const SimTK::Vec3& station) {
+    const SimTK::Vec3 p = pointBody.findStationLocationInGround(s, station);
+    const SimTK::Vec3 v =
+        pointBody.findStationVelocityInGround(s, station) -
+        body.findStationVelocityInGround(s, body.findStationAtGroundPoint(s, p));
+    return (~(body.getBodyRotation(s) * R_BF) * v)[1];
+}
+
 } // namespace flexbeam::validation
 #endif

@@ -172,16 +172,6 @@ void runArm(ArmRun& r, const Arm& a) {
     // The histories through flexbeam::HistoryRecorder: each link's tip
     // deflection in its root frame (with its rate), the elbow angle, the
     // energy and the motion power (no rate: linear between steps).
-    // The rate of a point's y in a frame fixed on `body` (X_BF): its velocity
-    // relative to the body point it passes, in F's axes.
-    auto lateralRate = [](const MobilizedBody& body, const Transform& X_BF,
-                          const MobilizedBody& tipBody, const Vec3& tipStation,
-                          const State& s) {
-        const Vec3 p = tipBody.findStationLocationInGround(s, tipStation);
-        const Vec3 v = tipBody.findStationVelocityInGround(s, tipStation) -
-                       body.findStationVelocityInGround(s, body.findStationAtGroundPoint(s, p));
-        return (~(body.getBodyRotation(s) * X_BF.R()) * v)[1];
-    };
     HistoryRecorder rec(system);
     const int nOut = int(std::lround(a.duration / kDtOut));
     rec.setUniformSampleTimes(0, kDtOut, nOut * kDtOut);
@@ -196,7 +186,7 @@ void runArm(ArmRun& r, const Arm& a) {
                 return lateralIn(shoulder.getBodyTransform(s) * X_HF1, chain1.tipInGround(s));
             },
             [&, tip1Station](const State& s) {
-                return lateralRate(shoulder, X_HF1, chain1.tipPiece(), tip1Station, s);
+                return lateralRateInFrame(s, shoulder, X_HF1.R(), chain1.tipPiece(), tip1Station);
             });
         rec.addChannel(
             "tip2", "m",
@@ -204,7 +194,7 @@ void runArm(ArmRun& r, const Arm& a) {
                 return lateralIn(elbowJoint.getBodyTransform(s) * X_JF2, chain2.tipInGround(s));
             },
             [&, tip2Station](const State& s) {
-                return lateralRate(elbowJoint, X_JF2, chain2.tipPiece(), tip2Station, s);
+                return lateralRateInFrame(s, elbowJoint, X_JF2.R(), chain2.tipPiece(), tip2Station);
             });
     }
     rec.addMobilizerQ(elbowJoint, 0, "elbow", "rad");

@@ -237,14 +237,8 @@ RunResult simulate(const std::string& key, const HubBeamRun& r) {
     else
         rec.addChannel(
             "tip", "m", tipDeflection, [&](const SimTK::State& st) {
-                // d/dt of the tip's y in the hub frame: the tip's velocity
-                // relative to the hub point it passes, in the hub's axes.
-                const SimTK::Vec3 tip(tipOffset, 0, 0);
-                const SimTK::Vec3 pG = chain.back().findStationLocationInGround(st, tip);
-                const SimTK::Vec3 vRel =
-                    chain.back().findStationVelocityInGround(st, tip) -
-                    hub.findStationVelocityInGround(st, hub.findStationAtGroundPoint(st, pG));
-                return (~hub.getBodyRotation(st) * vRel)[1];
+                return lateralRateInFrame(st, hub, SimTK::Rotation(), chain.back(),
+                                          SimTK::Vec3(tipOffset, 0, 0));
             });
     rec.addMobilizerU(hub, 0, "rate", "rad/s");
     if (r.recordEnergy) rec.addTotalEnergy(system, beams, "energy");
