@@ -1,6 +1,8 @@
 add_library(flexbeam
     flexbeam/BandMatrix.cpp
     flexbeam/BeamOptions.cpp
+    flexbeam/SectionProfile.cpp
+    flexbeam/SectionTableCsv.cpp
     flexbeam/BeamMesh.cpp
     flexbeam/MassMoments.cpp
     flexbeam/Damping.cpp

@@ -5,6 +5,7 @@ function(flexbeam_test name)
     add_executable(${name} ${name}.cpp)
     target_link_libraries(${name} PRIVATE flexbeam::flexbeam GTest::gtest_main)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_compile_definitions(${name} PRIVATE FLEXBEAM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900)
 endfunction()
 
@@ -30,6 +31,8 @@ flexbeam_test(test_section_loads_simbody)
 flexbeam_test(test_threads)
 flexbeam_test(test_floating_frames)
 flexbeam_test(test_history_recorder)
+flexbeam_test(test_nonuniform)
+flexbeam_test(test_section_table)
 
 # The exported CMake package works for a downstream Release build.
 add_test(NAME InstalledPackage.ConsumerBuildsAndRunsInRelease

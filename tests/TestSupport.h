@@ -7,6 +7,7 @@
 #include "flexbeam/SimbodyEigen.h"
 
 #include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -110,6 +111,31 @@ inline Eigen::MatrixXd spinStiffness(const BeamModel& m, double Omega, double rA
     return K;
 }
 
+// The FE DOF indices of the given kinds, node by node.
+inline std::vector<int> familyDofs(const BeamModel& m,
+                                   std::initializer_list<BeamMesh::Dof> kinds) {
+    std::vector<int> r;
+    for (int node = 1; node <= m.numElements(); ++node)
+        for (BeamMesh::Dof d : kinds)
+            r.push_back(m.dofIndex(node, d));
+    return r;
+}
+
+// Frequencies (rad/s, ascending) of the stiffness K (symmetrized) and mass M
+// restricted to the DOFs @p dofs.
+inline Eigen::VectorXd familyFrequencies(const Eigen::MatrixXd& K, const Eigen::MatrixXd& M,
+                                         const std::vector<int>& dofs) {
+    const int n = int(dofs.size());
+    Eigen::MatrixXd k(n, n), m(n, n);
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            k(i, j) = 0.5 * (K(dofs[i], dofs[j]) + K(dofs[j], dofs[i]));
+            m(i, j) = M(dofs[i], dofs[j]);
+        }
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(k, m);
+    return es.eigenvalues().cwiseMax(0.0).cwiseSqrt();
+}
+
 // Torque tau(t) about the hub's z axis. On a one-mobility hub (Pin) it is a
 // mobility force; otherwise a body torque about Ground's z axis.
 class HubTorque : public SimTK::Force::Custom::Implementation {
@@ -139,7 +165,7 @@ struct PinnedHubModel {
     SimTK::MobilizedBody::Pin hub;
     std::unique_ptr<Beam> beam;
 
-    PinnedHubModel(double hubInertia, double rA, const BeamSection& section,
+    PinnedHubModel(double hubInertia, double rA, const SectionProfile& section,
                    const BeamOptions& options) {
         // Hub inertia about z = hubInertia; x, y chosen to satisfy the
         // triangle inequality (they play no role for a pin about z).

@@ -88,7 +88,9 @@ struct TumblingModel {
     SimTK::MobilizedBody::Free hub;
     std::unique_ptr<Beam> a, b;
 
-    explicit TumblingModel(const Vec3& gravity) {
+    // varying: beam a is 3-D (every family) with a tapered table, beam b a
+    // planar stepped one.
+    explicit TumblingModel(const Vec3& gravity, bool varying = false) {
         SimTK::Body::Rigid body(
             SimTK::MassProperties(0.4, Vec3(0.01, -0.02, 0.005), SimTK::Inertia(3e-3, 4e-3, 5e-3)));
         hub = SimTK::MobilizedBody::Free(matter.Ground(), SimTK::Transform(), body,
@@ -101,8 +103,27 @@ struct TumblingModel {
         oa.length = 0.5;
         oa.numElements = 3;
         oa.axialDofs = true;
-        a = std::make_unique<Beam>(beams, hub, SimTK::Transform(Vec3(0.05, 0, 0)),
-                                   test::example1Section(), oa);
+        SectionProfile pa = test::example1Section(), pb = test::example1Section();
+        if (varying) {
+            oa.outOfPlaneBending = oa.torsion = oa.bendingRotaryInertia = true;
+            oa.numElements = 4;
+            BeamSection root = test::bladeSection(), tip = root;
+            tip.massPerLength *= 0.4;
+            tip.axialStiffness *= 0.4;
+            tip.bendingStiffness *= 0.1;
+            tip.outOfPlaneBendingStiffness *= 0.1;
+            tip.torsionalStiffness *= 0.1;
+            tip.polarInertiaPerLength *= 0.1;
+            tip.rotaryInertiaY *= 0.1;
+            tip.rotaryInertiaZ *= 0.1;
+            pa = SectionProfile::table({0.0, 0.2, 0.5},
+                                       {root, interpolateSections(root, tip, 0.3), tip});
+            BeamSection light = test::example1Section();
+            light.massPerLength *= 0.5;
+            light.bendingStiffness *= 0.3;
+            pb = SectionProfile::steps({0.17, 0.4}, {test::example1Section(), light});
+        }
+        a = std::make_unique<Beam>(beams, hub, SimTK::Transform(Vec3(0.05, 0, 0)), pa, oa);
         BeamOptions ob;
         ob.length = 0.4;
         ob.numElements = 3;
@@ -110,8 +131,8 @@ struct TumblingModel {
         ob.tipRotaryInertia = 1e-6;
         const SimTK::Rotation R(SimTK::BodyRotationSequence, M_PI / 2, SimTK::YAxis, M_PI / 3,
                                 SimTK::XAxis);
-        b = std::make_unique<Beam>(beams, hub, SimTK::Transform(R, Vec3(0, -0.05, 0.03)),
-                                   test::example1Section(), ob);
+        b = std::make_unique<Beam>(beams, hub, SimTK::Transform(R, Vec3(0, -0.05, 0.03)), pb,
+                                   ob);
     }
     State initialState() {
         State s = system.realizeTopology();
@@ -130,8 +151,10 @@ struct TumblingModel {
 
 } // namespace
 
-TEST(SpatialConservation, TumblingFreeHubWithTwoBeamsConservesEnergyAndAllSixMomenta) {
-    TumblingModel m(Vec3(0));
+class TumblingConservation : public ::testing::TestWithParam<bool> {};
+
+TEST_P(TumblingConservation, FreeHubWithTwoBeamsConservesEnergyAndAllSixMomenta) {
+    TumblingModel m(Vec3(0), GetParam());
     SimTK::RungeKuttaMersonIntegrator integ(m.system);
     const double accuracy = 1e-8;
     integ.setAccuracy(accuracy);
@@ -149,12 +172,17 @@ TEST(SpatialConservation, TumblingFreeHubWithTwoBeamsConservesEnergyAndAllSixMom
         maxH = std::max(maxH, (P[0] - P0[0]).norm());
         maxL = std::max(maxL, (P[1] - P0[1]).norm());
     }
-    std::printf("tumbling: |dE|/E0 = %.2e, |dH|/|H0| = %.2e, |dP|/|P0| = %.2e\n", maxE / E0,
+    std::printf("tumbling%s: |dE|/E0 = %.2e, |dH|/|H0| = %.2e, |dP|/|P0| = %.2e\n", GetParam() ? " (varying sections)" : "", maxE / E0,
                 maxH / h0, maxL / l0);
     EXPECT_LT(maxE, 10 * accuracy * E0);
     EXPECT_LT(maxH, 10 * accuracy * h0);
     EXPECT_LT(maxL, 10 * accuracy * l0);
 }
+
+INSTANTIATE_TEST_SUITE_P(Sections, TumblingConservation, ::testing::Values(false, true),
+                         [](const ::testing::TestParamInfo<bool>& i) {
+                             return std::string(i.param ? "Varying" : "Uniform");
+                         });
 
 TEST(SpatialConservation, FreeHubInGravityGainsMomentumTotalMassTimesGravity) {
     const Vec3 g(0.5, -9.81, 1.2);

@@ -14,6 +14,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 using namespace flexbeam;
 
 namespace {
@@ -29,6 +31,7 @@ struct Case {
     bool torsion = false;    // torsion
     bool rotary = false;     // section inertias j_y != j_z and a full tip inertia tensor
     bool bendingRotary = false; // the sections' inertia turns with the slopes too
+    bool varying = false;    // every section property varies along x (a table with a step)
 };
 
 // Attached bodies with every coupling: mass centre off the section in all
@@ -80,7 +83,28 @@ BeamModel makeModel(const Case& c) {
         s.rotaryInertiaY = 1.5e-3;
         s.rotaryInertiaZ = 0.5e-3;
     }
-    return BeamModel(s, o, c.bodies ? generalBodies() : std::vector<AttachedBody>{});
+    std::vector<AttachedBody> bodies = c.bodies ? generalBodies() : std::vector<AttachedBody>{};
+    if (!c.varying)
+        return BeamModel(s, o, bodies);
+    // Every property varies, linearly between stations inside elements
+    // (nodes at 0.2, 0.55, 0.8) and with a step at 0.7 m.
+    auto scaled = [&s](double fm, double fk) {
+        BeamSection r = s;
+        r.massPerLength *= fm;
+        r.polarInertiaPerLength *= fm;
+        r.rotaryInertiaY *= fm;
+        r.rotaryInertiaZ *= fm;
+        r.axialStiffness *= fk;
+        r.bendingStiffness *= fk;
+        r.outOfPlaneBendingStiffness *= fk;
+        r.torsionalStiffness *= fk;
+        return r;
+    };
+    const SectionProfile table = SectionProfile::table(
+        {0.0, 0.3, 0.7, 0.7, 1.2},
+        {scaled(1.6, 2.0), scaled(1.2, 1.5), scaled(0.9, 0.8), scaled(0.5, 0.4),
+         scaled(0.3, 0.2)});
+    return BeamModel(table, o, bodies);
 }
 
 const double gxs[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
@@ -106,9 +130,12 @@ Eigen::Matrix3d sectionRotation(double psi, double chi, double phi) {
 double exactKineticEnergy(const BeamModel& m, const Eigen::VectorXd& q,
                           const Eigen::VectorXd& qd, const FrameMotion& V) {
     const bool ccm = m.options().model == DeformationModel::CCM;
-    const double rho = m.section().massPerLength;
-    const Eigen::Vector3d jS(m.section().polarInertiaPerLength, m.section().rotaryInertiaY,
-                             m.section().rotaryInertiaZ);
+    // The section at x (varying or not).
+    auto rhoAt = [&m](double x) { return m.sectionAt(x).massPerLength; };
+    auto jAt = [&m](double x) {
+        const BeamSection s = m.sectionAt(x);
+        return Eigen::Vector3d(s.polarInertiaPerLength, s.rotaryInertiaY, s.rotaryInertiaZ);
+    };
     auto field = [&](double x, const Eigen::VectorXd& qq) {
         const ElementShape s = m.shapeAt(x);
         Eigen::Vector3d w = Eigen::Vector3d::Zero();
@@ -181,7 +208,11 @@ double exactKineticEnergy(const BeamModel& m, const Eigen::VectorXd& q,
         return S;
     };
     double T = 0;
-    const auto& nodes = m.nodes();
+    // The integration intervals: the nodes and the section's stations.
+    std::vector<double> nodes = m.nodes();
+    for (double b : m.profile().breaks())
+        nodes.push_back(b);
+    std::sort(nodes.begin(), nodes.end());
     for (std::size_t e = 0; e + 1 < nodes.size(); ++e) {
         // 8 sub-intervals of 5 Gauss points: converged far below the O(eps^3)
         // differences this test looks at.
@@ -190,7 +221,10 @@ double exactKineticEnergy(const BeamModel& m, const Eigen::VectorXd& q,
             const double b = nodes[e] + (nodes[e + 1] - nodes[e]) * (sub + 1) / 8.0;
             const double h = (b - a) / 2;
             for (int g = 0; g < 5; ++g) {
-                const Section S = section(a + h * (1 + gxs[g]));
+                const double xg = a + h * (1 + gxs[g]);
+                const Section S = section(xg);
+                const double rho = rhoAt(xg);
+                const Eigen::Vector3d jS = jAt(xg);
                 const Eigen::Matrix3d& Rs = m.options().bendingRotaryInertia ? S.R : S.Rtwist;
                 const Eigen::Vector3d& ws = m.options().bendingRotaryInertia ? S.w : S.wtwist;
                 T += 0.5 * h * gws[g] *
@@ -387,6 +421,18 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{DeformationModel::TLM, false, 0, std::nan(""), 0, 0, 0, true, true,
                            false, true, true},
                       Case{DeformationModel::CCM, false, 0, std::nan(""), 0, 4, 0.0, true,
+                           true, true, true, true},
+                      // Every section property varying along x (a table with a step
+                      // inside an element): each family, FE and modal, CCM and TLM.
+                      Case{DeformationModel::CCM, true, 0.3, 0.9, 0.002, 0, 0, false, false,
+                           false, false, false, true},
+                      Case{DeformationModel::TLM, true, 0.3, 1.2, 0, 0, 0, false, false, false,
+                           false, false, true},
+                      Case{DeformationModel::CCM, true, 0.3, 0.9, 0.002, 0, 0, true, true, true,
+                           true, true, true},
+                      Case{DeformationModel::TLM, false, 0, std::nan(""), 0, 0, 0, true, true,
+                           true, true, false, true},
+                      Case{DeformationModel::CCM, true, 0.3, 0.9, 0.002, 5, 4.0, false, true,
                            true, true, true, true}));
 
 TEST(QuadraticDrag, AtZeroDeformationMatchesPaperMatrices42To45) {

@@ -20,7 +20,7 @@ using SimTK::Vector;
 namespace flexbeam {
 
 Beam::Beam(BeamSubsystem& beams, const MobilizedBody& hub, const Transform& X_BF,
-           const BeamSection& section, const BeamOptions& options)
+           const SectionProfile& section, const BeamOptions& options)
     : guts_(&beams.updGuts()), index_(-1) {
     if (hub.isGround())
         throw std::invalid_argument(
@@ -41,7 +41,7 @@ Beam::Beam(BeamSubsystem& beams, const MobilizedBody& hub, const Transform& X_BF
 }
 
 Beam::Beam(BeamSubsystem& beams, const Beam& parent, double station,
-           const SimTK::Rotation& R_SF, const BeamSection& section,
+           const SimTK::Rotation& R_SF, const SectionProfile& section,
            const BeamOptions& options)
     : guts_(&beams.updGuts()), index_(-1) {
     if (parent.guts_ != guts_)

@@ -26,11 +26,14 @@ deformation itself, Position for positions, Velocity for energies and
 momenta). */
 class Beam {
 public:
-    /** Adds a beam to @p beams, clamped to @p hub at frame X_BF.
+    /** Adds a beam to @p beams, clamped to @p hub at frame X_BF, with the
+    section properties @p section along it: a BeamSection (uniform) or a
+    SectionProfile (a table, steps, a function of x; SectionProfile.h).
     Throws std::invalid_argument on bad section/options (see
-    validateBeamInput) or if @p hub is Ground. */
+    validateBeamInput; a table that does not span the beam's length) or if
+    @p hub is Ground. */
     Beam(BeamSubsystem& beams, const SimTK::MobilizedBody& hub, const SimTK::Transform& X_BF,
-         const BeamSection& section, const BeamOptions& options);
+         const SectionProfile& section, const BeamOptions& options);
 
     /** Adds a beam clamped to a section of another beam, @p parent (a T, a
     branched structure, a chain of beams): its root frame F is the parent's
@@ -50,7 +53,7 @@ public:
     to beams that exist already, so they form trees: a cycle cannot be
     built. */
     Beam(BeamSubsystem& beams, const Beam& parent, double station,
-         const SimTK::Rotation& R_SF, const BeamSection& section,
+         const SimTK::Rotation& R_SF, const SectionProfile& section,
          const BeamOptions& options);
 
     /** @name Floating frames (BeamOptions::floatingFrames)

@@ -34,7 +34,9 @@ SimTK::SpatialVec Beam::calcRootReaction(const SimTK::State& s) const {
 double Beam::calcFibreStress(const SimTK::State& s, double x,
                              SectionLoadMethod method) const {
     const SectionLoads loads = calcSectionLoads(s, x, method);
-    return maxFibreStress(loads, getModel().section().stress, !getModel().isPlanar());
+    const auto [piece, local] = locate(x);
+    return maxFibreStress(loads, guts_->beam(piece).section.at(local).stress,
+                          !getModel().isPlanar());
 }
 
 Beam::StressPeak Beam::calcMaxFibreStress(const SimTK::State& s,
@@ -47,10 +49,17 @@ Beam::StressPeak Beam::calcMaxFibreStress(const SimTK::State& s,
             guts_->loadState(s, all[i], "calcMaxFibreStress");
         const BeamModel& m = *guts_->beam(all[i]).model;
         const double start = getPieceStart(int(i));
-        for (double x : m.nodes()) {
+        // The nodes and, for a varying section, its stations (both sides
+        // of a step).
+        std::vector<std::pair<double, double>> at; // (station, where W is taken)
+        for (double x : m.nodes())
+            at.push_back({x, x});
+        for (double b : m.profile().breaks())
+            at.insert(at.end(), {{b, b}, {b, std::max(0.0, b - 1e-9 * m.length())}});
+        for (const auto& [x, xs] : at) {
             const SectionLoads loads =
                 m.sectionLoads(x, l.x, l.xd, l.xdd, l.V, l.A, l.ports, method);
-            const double sigma = maxFibreStress(loads, m.section().stress, !m.isPlanar());
+            const double sigma = maxFibreStress(loads, m.sectionAt(xs).stress, !m.isPlanar());
             if (sigma > peak.stress) {
                 peak.stress = sigma;
                 peak.station = start + x;

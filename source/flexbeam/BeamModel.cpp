@@ -112,17 +112,21 @@ SectionMotion sectionMotionOf(const Ops& ops, const Eigen::VectorXd& x,
     return m;
 }
 
-// K = int EA N1'^T N1' + EI_z N2''^T N2'' + EI_y N3''^T N3'' + GJ N4'^T N4'.
-BandMatrix assembleStiffness(const BeamMesh& mesh, const BeamSection& section) {
-    const double EIy = std::isnan(section.outOfPlaneBendingStiffness)
-                           ? section.bendingStiffness
-                           : section.outOfPlaneBendingStiffness;
+// K = int EA N1'^T N1' + EI_z N2''^T N2'' + EI_y N3''^T N3'' + GJ N4'^T N4',
+// cut at the nodes and the profile's breaks (exact for stiffnesses of degree
+// <= 7 between them: the integrands have degree deg(EI) + 2).
+BandMatrix assembleStiffness(const BeamMesh& mesh, const SectionProfile& profile) {
     BandMatrix K(mesh.numDofs(), mesh.halfBandwidth());
-    const std::vector<double>& nodes = mesh.nodes();
-    for (int e = 0; e < mesh.numElements(); ++e) {
-        const double a = nodes[e], b = nodes[e + 1], h = 0.5 * (b - a);
+    const std::vector<double> cuts = detail::integrationCuts(mesh.nodes(), profile.breaks());
+    for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+        const double a = cuts[i], b = cuts[i + 1], h = 0.5 * (b - a);
         for (int g = 0; g < detail::kGauss; ++g) {
-            const ElementShape sh = mesh.shapeAt(a + h * (1 + detail::kGaussX[g]));
+            const double x = a + h * (1 + detail::kGaussX[g]);
+            const ElementShape sh = mesh.shapeAt(x);
+            const BeamSection section = profile.at(x);
+            const double EIy = std::isnan(section.outOfPlaneBendingStiffness)
+                                   ? section.bendingStiffness
+                                   : section.outOfPlaneBendingStiffness;
             const double w = h * detail::kGaussW[g];
             detail::addOuter(K, sh.idx1, sh.dn1, sh.idx1, sh.dn1, w * section.axialStiffness);
             detail::addOuter(K, sh.idx2, sh.ddn2, sh.idx2, sh.ddn2,
@@ -170,9 +174,9 @@ BandMatrix assembleDamping(const BeamMesh& mesh, const BeamOptions& o,
 
 } // namespace
 
-BeamModel::BeamModel(const BeamSection& section, const BeamOptions& options,
+BeamModel::BeamModel(const SectionProfile& section, const BeamOptions& options,
                      std::vector<AttachedBody> bodies, std::vector<AttachedBody> basisBodies)
-    : section_(section), options_(options), bodies_(std::move(bodies)),
+    : profile_(section), options_(options), bodies_(std::move(bodies)),
       basisBodies_(std::move(basisBodies)) {
     validateBeamInput(section, options);
     if (options.floatingFrames != 1)
@@ -191,21 +195,20 @@ BeamModel::BeamModel(const BeamSection& section, const BeamOptions& options,
         std::isnan(options.tipMassPosition) ? options.length : options.tipMassPosition;
     const int kd = mesh_.halfBandwidth();
     const DeformationModel model = options.model;
-    const double rho = section.massPerLength;
-    auto line = [rho](double) { return rho; };
+    // The line density rho(x) (a constant for a uniform section) and where
+    // it may jump.
+    const SectionProfile& profile = profile_;
+    auto line = [&profile](double x) { return profile.at(x).massPerLength; };
+    const std::vector<double>& breaks = profile.breaks();
 
     // T2 of everything on the beam (SecondOrderInertia.h), part by part.
     std::vector<PointMass> tip;
     if (options.tipMass > 0)
         tip.push_back({options.tipMass, tipX_});
-    moments_ = assembleMoments(mesh_, model, line, tip);
+    moments_ = assembleMoments(mesh_, model, line, tip, breaks);
     fe_.kinetic = detail::translationalInertia(moments_);
     detail::SecondOrderInertia<BandMatrix> sections; // the sections' rotation
-    detail::addSectionRotaryInertia(
-        sections, mesh_,
-        Eigen::Vector3d(section.polarInertiaPerLength, section.rotaryInertiaY,
-                        section.rotaryInertiaZ),
-        options.bendingRotaryInertia);
+    detail::addSectionRotaryInertia(sections, mesh_, profile, options.bendingRotaryInertia);
     detail::add(fe_.kinetic, sections);
     const AttachedBody tipJ = tipBody();
     if (tipJ.inertia.cwiseAbs().maxCoeff() > 0)
@@ -222,10 +225,10 @@ BeamModel::BeamModel(const BeamSection& section, const BeamOptions& options,
     detail::assembleDragInertia(mesh_, options, kDragStations, 0.0, fe_.unitLine,
                                 fe_.dragStations);
 
-    fe_.stiffness = assembleStiffness(mesh_, section);
+    fe_.stiffness = assembleStiffness(mesh_, profile);
     // Rayleigh damping multiplies the beam's own mass (centroid and sections).
     BandMatrix beamMass =
-        options.tipMass > 0 ? assembleMoments(mesh_, model, line, {}).mass_qq
+        options.tipMass > 0 ? assembleMoments(mesh_, model, line, {}, breaks).mass_qq
                             : moments_.mass_qq;
     detail::accumulate(beamMass, sections.M);
     fe_.damping = assembleDamping(mesh_, options, beamMass, fe_.stiffness);
@@ -455,8 +458,7 @@ Eigen::VectorXd BeamModel::stateWeights() const {
     const double L = length();
     const double delta =
         std::isnan(options_.deflectionScale) ? 0.01 * L : options_.deflectionScale;
-    const double w1 = 3.516 * std::sqrt(section_.bendingStiffness /
-                                        (section_.massPerLength * L * L * L * L));
+    const double w1 = profile_.clampedFrequencyEstimate(L);
     // Significance of a unit change of each FE DOF: 1/delta for
     // displacements, L/delta for slopes and the twist.
     Eigen::VectorXd fe(numDofs());

@@ -42,6 +42,7 @@ the same equations run on projected k x k operators, O(k^2). */
 #include "flexbeam/BeamOptions.h"
 #include "flexbeam/MassMoments.h"
 #include "flexbeam/SectionLoads.h"
+#include "flexbeam/SectionProfile.h"
 #include "flexbeam/Spatial.h"
 #include "flexbeam/detail/Operators.h"
 #include "flexbeam/detail/SecondOrderInertia.h"
@@ -74,7 +75,7 @@ public:
     Throws std::invalid_argument for a station outside [0, L], a mass that
     is not positive, or an inertia that is not symmetric positive
     semi-definite. */
-    BeamModel(const BeamSection& section, const BeamOptions& options,
+    BeamModel(const SectionProfile& section, const BeamOptions& options,
               std::vector<AttachedBody> bodies = {},
               std::vector<AttachedBody> basisBodies = {});
     /** Rigid bodies whose inertia the modal basis includes but the
@@ -86,7 +87,13 @@ public:
     with these bodies. Ignored without modal reduction. */
     const std::vector<AttachedBody>& basisBodies() const { return basisBodies_; }
 
-    const BeamSection& section() const { return section_; } ///< as given
+    /** The section of a uniform beam (throws std::logic_error when it varies
+    along x: use sectionAt()). */
+    const BeamSection& section() const { return profile_.uniform(); }
+    /** The section properties along the beam, as given (SectionProfile.h). */
+    const SectionProfile& profile() const { return profile_; }
+    /** The section at arc length @p x (m; the tip side at a step). */
+    BeamSection sectionAt(double x) const { return profile_.at(x); }
     const BeamOptions& options() const { return options_; } ///< as given
     double length() const { return options_.length; }       ///< L, m
     /** The mesh: nodes, DOF numbering, shape functions. */
@@ -275,7 +282,7 @@ public:
     static constexpr int kDragStations = 9;
 
 private:
-    BeamSection section_;
+    SectionProfile profile_;
     BeamOptions options_;
     BeamMesh mesh_;
     double tipX_ = 0;

@@ -79,8 +79,7 @@ ModalOptions ModalOptions::resolvedBy(double dt) {
     return m;
 }
 
-void validateBeamInput(const BeamSection& s, const BeamOptions& o) {
-    using detail::rejectInput;
+void validateBeamSection(const BeamSection& s, const BeamOptions& o) {
     requirePositive("BeamSection.massPerLength (rho)", s.massPerLength, "kg/m");
     requirePositive("BeamSection.bendingStiffness (EI)", s.bendingStiffness, "N m^2");
     if (o.axialDofs)
@@ -133,6 +132,10 @@ void validateBeamInput(const BeamSection& s, const BeamOptions& o) {
                 "sum of the other two",
                 excess, "kg m", "be <= 0 (triangle inequality of a rigid body's inertia)");
     }
+}
+
+void validateBeamOptions(const BeamOptions& o) {
+    using detail::rejectInput;
     requirePositive("BeamOptions.length (L)", o.length, "m");
     if (o.elementLengths.empty()) {
         if (o.numElements < 1 || o.numElements > 100000)
@@ -203,6 +206,11 @@ void validateBeamInput(const BeamSection& s, const BeamOptions& o) {
             rejectInput("BeamOptions.modal.spinRate", m.spinRate, "rad/s", "be finite");
         requireNonNegative("BeamOptions.modal.spinRadius", m.spinRadius, "m");
     }
+}
+
+void validateBeamInput(const BeamSection& section, const BeamOptions& options) {
+    validateBeamSection(section, options);
+    validateBeamOptions(options);
 }
 
 } // namespace flexbeam

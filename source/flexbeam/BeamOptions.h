@@ -210,6 +210,11 @@ struct BeamOptions {
 /** Checks @p section and @p options; throws std::invalid_argument naming the
 parameter, the value and the rule at the first violation. */
 void validateBeamInput(const BeamSection& section, const BeamOptions& options);
+/** The section's part of validateBeamInput(): the rules of @p section for a
+beam with @p options (which families need a positive stiffness). */
+void validateBeamSection(const BeamSection& section, const BeamOptions& options);
+/** The options' part of validateBeamInput(). */
+void validateBeamOptions(const BeamOptions& options);
 
 /** DOFs per node of a beam with @p options: 2 (w2, psi), plus 1 (w1), 2
 (w3, chi), 1 (phi) for each family that is on. */

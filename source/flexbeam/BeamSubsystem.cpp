@@ -468,6 +468,16 @@ int BeamSubsystem::Guts::calcDecorativeGeometryAndAppendImpl(
         };
         const double kScale = drawnCurvatureScale(d, L);
         const int samples = std::max(16, 4 * m.numElements());
+        // A varying section is drawn with the radius of a solid section of
+        // its mass per length, r(x) = r sqrt(rho(x) / rho_max).
+        std::vector<double> tube(samples + 1, radius);
+        if (!m.profile().isUniform()) {
+            double rhoMax = 0;
+            for (int k = 0; k <= samples; ++k)
+                rhoMax = std::max(rhoMax, m.sectionAt(L * k / samples).massPerLength);
+            for (int k = 0; k <= samples; ++k)
+                tube[k] = radius * std::sqrt(m.sectionAt(L * k / samples).massPerLength / rhoMax);
+        }
         Vec3 prev = drawn(0);
         for (int k = 1; k <= samples; ++k) {
             const double x0 = L * (k - 1) / samples, x1 = L * k / samples;
@@ -482,7 +492,8 @@ int BeamSubsystem::Guts::calcDecorativeGeometryAndAppendImpl(
             }
             const Vec3 axis = p - prev;
             if (axis.norm() > 0)
-                geometry.push_back(DecorativeCylinder(radius, 0.5 * axis.norm())
+                geometry.push_back(DecorativeCylinder(0.5 * (tube[k - 1] + tube[k]),
+                                                      0.5 * axis.norm())
                                        .setBodyId(body)
                                        .setTransform(Transform(
                                            Rotation(SimTK::UnitVec3(axis), SimTK::YAxis),
@@ -490,7 +501,7 @@ int BeamSubsystem::Guts::calcDecorativeGeometryAndAppendImpl(
                                        .setColor(color));
             // Round joints between the straight pieces.
             geometry.push_back(
-                DecorativeSphere(radius).setBodyId(body).setTransform(p).setColor(color));
+                DecorativeSphere(tube[k]).setBodyId(body).setTransform(p).setColor(color));
             prev = p;
         }
         if (m.options().tipMass > 0)

@@ -16,7 +16,10 @@ struct BeamDrawing {
     bool showDeformedShape = true;
     /** Draw the undeformed beam as a thin grey line. */
     bool showUndeformedShape = true;
-    /** Tube radius, m (> 0); NaN: 1 % of each beam's length. */
+    /** Tube radius, m (> 0); NaN: 1 % of each beam's length. A beam whose
+    section varies (SectionProfile) is drawn with the radius of a solid
+    section of its mass per length, radius sqrt(rho(x) / rho_max): a
+    tapered blade is drawn tapered. */
     double radius = std::numeric_limits<double>::quiet_NaN();
     /** Deflections are drawn multiplied by this factor (>= 0; 1: true
     scale, 0: the undeformed beam), to see small deflections. */

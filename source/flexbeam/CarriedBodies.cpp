@@ -160,9 +160,8 @@ int BeamSubsystem::Guts::carry(int b, const MobilizedBody& body, double station,
             str(c.massProperties.getMass()) + " kg");
     // Default drift-control rate: the bare beam's first clamped frequency,
     // the slowest time scale an integrator of the beam resolves anyway.
-    const double rho = r.section.massPerLength, EI = r.section.bendingStiffness;
     c.stabilizationRate = std::isnan(stabilizationRate)
-                              ? 3.516 * std::sqrt(EI / (rho * L * L * L * L))
+                              ? r.section.clampedFrequencyEstimate(L)
                               : stabilizationRate;
 
     r.carried.push_back(c);

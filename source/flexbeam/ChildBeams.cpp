@@ -110,7 +110,8 @@ int BeamSubsystem::Guts::addSplitBeam(BeamRecord record) {
         }
         BeamRecord piece = record;
         piece.options = po;
-        piece.model = std::make_shared<const BeamModel>(record.section, po);
+        piece.section = record.section.slice(start, start + po.length);
+        piece.model = std::make_shared<const BeamModel>(piece.section, po);
         const int index = i == 0 ? addBeam(std::move(piece))
                                  : addChildBeam(pieces.back(), beams_[pieces.back()].options.length,
                                                 Rotation(0.0, SimTK::ZAxis), std::move(piece));

@@ -80,26 +80,27 @@ SecondOrderInertia<BandMatrix> translationalInertia(const MassMoments& mm) {
 }
 
 void addSectionRotaryInertia(SecondOrderInertia<BandMatrix>& t, const BeamMesh& mesh,
-                             const Eigen::Vector3d& j, bool withSlopes, double from) {
-    if (j.cwiseAbs().maxCoeff() == 0)
-        return;
-    // A massless rigid lamina of inertia diag(j) dx at every point: the
-    // coefficients do not depend on the station (no mass, no shift).
-    AttachedBody lamina;
-    lamina.inertia = j.asDiagonal();
-    const AttachmentCoefficients k = attachmentCoefficients(lamina);
-    const std::vector<double>& nodes = mesh.nodes();
+                             const SectionProfile& profile, bool withSlopes, double from) {
+    // A massless rigid lamina of inertia diag(j(x)) dx at every point: its
+    // coefficients depend on the station only through j (no mass, no shift).
+    const std::vector<double> cuts = integrationCuts(mesh.nodes(), profile.breaks(), from);
     const BandMatrix none;
-    for (int e = 0; e < mesh.numElements(); ++e) {
-        if (nodes[e + 1] <= from)
-            continue;
-        const double a = std::max(nodes[e], from), h = 0.5 * (nodes[e + 1] - a);
+    for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+        const double a = cuts[i], h = 0.5 * (cuts[i + 1] - a);
         for (int g = 0; g < kGauss; ++g) {
-            Eigen::Matrix<double, 6, Eigen::Dynamic> S =
-                sectionRows(mesh, a + h * (1 + kGaussX[g]));
+            const double x = a + h * (1 + kGaussX[g]);
+            const BeamSection s = profile.at(x);
+            const Eigen::Vector3d j(s.polarInertiaPerLength, s.rotaryInertiaY,
+                                    s.rotaryInertiaZ);
+            if (j.cwiseAbs().maxCoeff() == 0)
+                continue;
+            AttachedBody lamina;
+            lamina.inertia = j.asDiagonal();
+            Eigen::Matrix<double, 6, Eigen::Dynamic> S = sectionRows(mesh, x);
             if (!withSlopes) // the section's rotation is Rx(phi) alone
                 S.bottomRows<2>().setZero();
-            foldAttachment(t, k, S, none, mesh.halfBandwidth(), h * kGaussW[g]);
+            foldAttachment(t, attachmentCoefficients(lamina), S, none, mesh.halfBandwidth(),
+                           h * kGaussW[g]);
         }
     }
 }

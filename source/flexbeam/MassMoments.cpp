@@ -45,7 +45,6 @@ MassMoments assembleMoments(const BeamMesh& mesh, DeformationModel model,
     const int n = mesh.numDofs(), kd = mesh.halfBandwidth();
     const bool geometric = model == DeformationModel::CCM;
     const bool outOfPlane = mesh.families().outOfPlane;
-    const double L = mesh.length();
     MassMoments mm;
     mm.u01 = mm.u02 = mm.u03 = mm.u11 = mm.u12 = mm.u13 = Eigen::VectorXd::Zero(n);
     mm.m11 = mm.m22 = mm.m12 = BandMatrix(n, kd);
@@ -55,17 +54,10 @@ MassMoments assembleMoments(const BeamMesh& mesh, DeformationModel model,
 
     // Integration intervals: between element nodes, point masses (where the
     // tension C(s) jumps) and the breaks of the density.
-    std::vector<double> cuts = mesh.nodes();
+    std::vector<double> extra = densityBreaks;
     for (const PointMass& p : points)
-        cuts.push_back(p.x);
-    for (double b : densityBreaks)
-        cuts.push_back(b);
-    std::sort(cuts.begin(), cuts.end());
-    std::vector<double> br;
-    for (double c : cuts)
-        if (c >= 0 && c <= L && (br.empty() || c - br.back() > 1e-12 * L))
-            br.push_back(c);
-    br.back() = L;
+        extra.push_back(p.x);
+    const std::vector<double> br = detail::integrationCuts(mesh.nodes(), extra);
     const int ni = int(br.size()) - 1;
 
     // Downstream integrals of the line density beyond interval i:

@@ -57,7 +57,9 @@ using MassMoments = MassMomentsT<BandMatrix>; ///< the moments of an FE model
 /** Assembles the FE moments on @p mesh of an arbitrary distribution: line
 density @p lineDensity(x) (may be empty: none) plus @p points. D0 and D1 are
 assembled for the CCM only. Exact for line densities that are polynomials of
-degree <= 2 between consecutive @p densityBreaks (and element nodes). */
+degree <= 3 between consecutive @p densityBreaks (and element nodes): the
+highest integrand, mu x S in D1, has degree deg(mu) + 6 and the 5-point rule
+is exact to degree 9. */
 MassMoments assembleMoments(const BeamMesh& mesh, DeformationModel model,
                             const std::function<double(double)>& lineDensity,
                             const std::vector<PointMass>& points,

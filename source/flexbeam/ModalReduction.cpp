@@ -62,7 +62,7 @@ void BeamModel::buildModalBasis() {
         plain.modal = ModalOptions();
         std::vector<AttachedBody> all = bodies_;
         all.insert(all.end(), basisBodies_.begin(), basisBodies_.end());
-        loaded = std::make_unique<BeamModel>(section_, plain, std::move(all));
+        loaded = std::make_unique<BeamModel>(profile_, plain, std::move(all));
     }
     const detail::FeOperators& ref = loaded ? loaded->fe_ : fe_;
     Eigen::MatrixXd K = ref.stiffness.toDense();

@@ -62,18 +62,17 @@ detail::SecondOrderInertia<BandMatrix> BeamModel::inertiaBeyond(double from) con
     // The same parts as the whole beam's T2 (constructor), restricted to
     // [from, L]: the line density, the tip mass, the sections' rotation, the
     // tip body and the attached bodies at stations >= from.
-    const double rho = section_.massPerLength;
+    const SectionProfile& profile = profile_;
     std::vector<PointMass> tip;
     if (options_.tipMass > 0 && tipX_ >= from)
         tip.push_back({options_.tipMass, tipX_});
+    std::vector<double> breaks = profile.breaks();
+    breaks.push_back(from);
     detail::SecondOrderInertia<BandMatrix> t = detail::translationalInertia(assembleMoments(
-        mesh_, options_.model, [rho, from](double s) { return s >= from ? rho : 0.0; },
-        tip, {from}));
-    detail::addSectionRotaryInertia(
-        t, mesh_,
-        Eigen::Vector3d(section_.polarInertiaPerLength, section_.rotaryInertiaY,
-                        section_.rotaryInertiaZ),
-        options_.bendingRotaryInertia, from);
+        mesh_, options_.model,
+        [&profile, from](double s) { return s >= from ? profile.at(s).massPerLength : 0.0; },
+        tip, breaks));
+    detail::addSectionRotaryInertia(t, mesh_, profile, options_.bendingRotaryInertia, from);
     const int kd = mesh_.halfBandwidth();
     const AttachedBody tipJ = tipBody();
     if (tipX_ >= from && tipJ.inertia.cwiseAbs().maxCoeff() > 0)
@@ -132,17 +131,28 @@ SectionLoads BeamModel::elasticSectionLoads(const Eigen::VectorXd& q,
     // Third derivatives of the Hermite cubics (w_a, psi_a, w_b, psi_b) of
     // the element: constant.
     const double d3[4] = {12 / (h * h * h), 6 / (h * h), -12 / (h * h * h), 6 / (h * h)};
-    const double EIz = section_.bendingStiffness;
-    const double EIy = std::isnan(section_.outOfPlaneBendingStiffness)
-                           ? EIz
-                           : section_.outOfPlaneBendingStiffness;
+    // The section at the station (the tip side at a step) and, for the
+    // shear V = -(EI w'')' = -EI w''' - EI' w'', the slope of its stiffness.
+    const BeamSection section = profile_.at(station);
+    const BeamSection slope = profile_.slopeAt(station);
+    const double EIz = section.bendingStiffness;
+    const bool sameY = std::isnan(section.outOfPlaneBendingStiffness);
+    const double EIy = sameY ? EIz : section.outOfPlaneBendingStiffness;
+    const double dEIz = slope.bendingStiffness;
+    const double dEIy = sameY ? dEIz : slope.outOfPlaneBendingStiffness;
+    const double kz = detail::dotRow(sh.idx2, sh.ddn2, q);
+    const double ky = detail::dotRow(sh.idx3, sh.ddn2, q);
     SectionLoads l;
-    l.N = section_.axialStiffness * detail::dotRow(sh.idx1, sh.dn1, q);
-    l.Mz = EIz * detail::dotRow(sh.idx2, sh.ddn2, q);
-    l.My = -EIy * detail::dotRow(sh.idx3, sh.ddn2, q);
+    l.N = section.axialStiffness * detail::dotRow(sh.idx1, sh.dn1, q);
+    l.Mz = EIz * kz;
+    l.My = -EIy * ky;
     l.Vy = -EIz * detail::dotRow(sh.idx2, d3, q);
     l.Vz = -EIy * detail::dotRow(sh.idx3, d3, q);
-    l.T = section_.torsionalStiffness * detail::dotRow(sh.idx4, sh.dn1, q);
+    if (dEIz != 0)
+        l.Vy -= dEIz * kz;
+    if (dEIy != 0)
+        l.Vz -= dEIy * ky;
+    l.T = section.torsionalStiffness * detail::dotRow(sh.idx4, sh.dn1, q);
     return l;
 }
 

@@ -8,5 +8,6 @@ Umbrella header: the whole public API of flexbeam. */
 #include "flexbeam/BeamSubsystem.h"
 #include "flexbeam/HistoryRecorder.h"
 #include "flexbeam/Integrators.h"
+#include "flexbeam/SectionProfile.h"
 #include "flexbeam/Visualization.h"
 #endif

@@ -57,7 +57,7 @@ public:
         arc length where each starts; empty otherwise. */
         std::vector<int> pieces;
         std::vector<double> pieceStart;
-        BeamSection section;
+        SectionProfile section; ///< this beam's (a piece's part, if split)
         BeamOptions options;
         std::shared_ptr<const BeamModel> model;
         std::vector<CarriedRecord> carried; ///< in the model's port order

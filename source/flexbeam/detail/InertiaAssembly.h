@@ -5,6 +5,7 @@
 
 #include "flexbeam/BeamMesh.h"
 #include "flexbeam/MassMoments.h"
+#include "flexbeam/SectionProfile.h"
 #include "flexbeam/detail/SecondOrderInertia.h"
 
 #include <Eigen/Core>
@@ -17,13 +18,15 @@ namespace flexbeam::detail {
 SecondOrderInertia<BandMatrix> translationalInertia(const MassMoments& mm);
 
 /** Adds the sections' rotational inertia to @p t: per unit length, the
-principal moments @p j = (j_x, j_y, j_z) (kg m, about the section's own
-axis and its two principal axes, parallel to F's axes at rest). The
+principal moments j(x) = (rho I_p, rho I_y, rho I_z) of @p profile (kg m,
+about the section's own axis and its two principal axes, parallel to F's
+axes at rest), integrated between the nodes and the profile's breaks. The
 sections turn with the twist and, if @p withSlopes (rotary inertia in
 bending), with the slopes too (RigidAttachment.h). Only the sections at
 x > @p from count (the part of the beam beyond a cut). Exact (Gauss). */
 void addSectionRotaryInertia(SecondOrderInertia<BandMatrix>& t, const BeamMesh& mesh,
-                             const Eigen::Vector3d& j, bool withSlopes, double from = 0);
+                             const SectionProfile& profile, bool withSlopes,
+                             double from = 0);
 
 /** The drag "inertias" of the part x >= @p from of the beam: T2 of the unit
 line density (linear drag: its momentum times -beta1 is the drag force) into

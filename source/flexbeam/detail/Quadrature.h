@@ -6,6 +6,8 @@
 #include "flexbeam/BandMatrix.h"
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <vector>
 
 namespace flexbeam::detail {
 
@@ -24,6 +26,27 @@ template <class Fn> double gaussIntegral(double a, double b, Fn&& fn) {
     for (int g = 0; g < kGauss; ++g)
         s += h * kGaussW[g] * fn(a + h * (1 + kGaussX[g]));
     return s;
+}
+
+// The intervals of element integrals on [from, L]: the element @p nodes
+// (0 = nodes[0] < ... < nodes[n] = L) and the @p breaks of a piecewise
+// density or section, sorted, cuts closer than 1e-12 L merged. With no
+// breaks and from = 0 these are the nodes themselves.
+inline std::vector<double> integrationCuts(const std::vector<double>& nodes,
+                                           const std::vector<double>& breaks,
+                                           double from = 0) {
+    const double L = nodes.back();
+    std::vector<double> cuts = nodes;
+    cuts.insert(cuts.end(), breaks.begin(), breaks.end());
+    if (from > 0)
+        cuts.push_back(from);
+    std::sort(cuts.begin(), cuts.end());
+    std::vector<double> br;
+    for (double c : cuts)
+        if (c >= from && c <= L && (br.empty() || c - br.back() > 1e-12 * L))
+            br.push_back(c);
+    br.back() = L;
+    return br;
 }
 
 // Adds scale * a^T b to B for the entries whose global indices are valid.
