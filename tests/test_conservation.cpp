@@ -172,8 +172,8 @@ TEST_P(TumblingConservation, FreeHubWithTwoBeamsConservesEnergyAndAllSixMomenta)
         maxH = std::max(maxH, (P[0] - P0[0]).norm());
         maxL = std::max(maxL, (P[1] - P0[1]).norm());
     }
-    std::printf("tumbling%s: |dE|/E0 = %.2e, |dH|/|H0| = %.2e, |dP|/|P0| = %.2e\n", GetParam() ? " (varying sections)" : "", maxE / E0,
-                maxH / h0, maxL / l0);
+    std::printf("tumbling%s: |dE|/E0 = %.2e, |dH|/|H0| = %.2e, |dP|/|P0| = %.2e\n",
+                GetParam() ? " (varying sections)" : "", maxE / E0, maxH / h0, maxL / l0);
     EXPECT_LT(maxE, 10 * accuracy * E0);
     EXPECT_LT(maxH, 10 * accuracy * h0);
     EXPECT_LT(maxL, 10 * accuracy * l0);
