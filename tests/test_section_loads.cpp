@@ -195,7 +195,23 @@ TEST(SectionLoads, SpinningBeamAxialForceIsTheCentrifugalLoadForBothModels) {
 TEST(SectionLoads, ForceSummationAtTheRootIsTheHubReaction) {
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> u(-1, 1);
+    // A varying section too: every property linear between stations inside
+    // elements, with a step.
+    const BeamSection s = section3d();
+    auto part = [&s](double f) {
+        BeamSection r = s;
+        for (double* v : {&r.massPerLength, &r.polarInertiaPerLength, &r.rotaryInertiaY,
+                          &r.rotaryInertiaZ, &r.bendingStiffness,
+                          &r.outOfPlaneBendingStiffness, &r.torsionalStiffness,
+                          &r.axialStiffness})
+            *v *= f;
+        return r;
+    };
+    const SectionProfile varying =
+        SectionProfile::table({0.0, 0.5, 1.1, 1.1, 1.8},
+                              {part(1.5), part(1.2), part(0.9), part(0.5), part(0.3)});
     for (bool modal : {false, true})
+        for (bool vary : {false, true})
         for (DeformationModel model : {DeformationModel::CCM, DeformationModel::TLM}) {
             BeamOptions o = full3d(5, model);
             o.tipMass = 0.3;
@@ -213,7 +229,7 @@ TEST(SectionLoads, ForceSummationAtTheRootIsTheHubReaction) {
             b.mass = 0.8;
             b.massCenter = Eigen::Vector3d(0.05, -0.02, 0.03);
             b.inertia = Eigen::Vector3d(0.01, 0.02, 0.015).asDiagonal();
-            const BeamModel m(section3d(), o, {b, tipPort(o.length)});
+            const BeamModel m(vary ? varying : SectionProfile(s), o, {b, tipPort(o.length)});
             const int nc = m.numCoordinates();
             Eigen::VectorXd x(nc), xd(nc);
             for (int i = 0; i < nc; ++i) {
@@ -235,7 +251,7 @@ TEST(SectionLoads, ForceSummationAtTheRootIsTheHubReaction) {
             const Vector6d hub = d.W0 + d.Lambda * A + d.ports[0].R * W0 + d.ports[1].R * W1;
             const Vector6d sum = m.outboardLoad(0.0, x, xd, xdd, V, A, ports);
             EXPECT_LT((sum - hub).norm(), 1e-12 * hub.norm())
-                << "modal " << modal << " model " << int(model) << "\n"
+                << "modal " << modal << " varying " << vary << " model " << int(model) << "\n"
                 << sum.transpose() << "\n"
                 << hub.transpose();
             // The same through sectionLoads (F = S at the root).
