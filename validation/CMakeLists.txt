@@ -39,3 +39,10 @@ target_link_libraries(loads_validation PRIVATE flexbeam_validation_harness)
 add_executable(floating_frames_validation floating_frames_validation.cpp)
 target_include_directories(floating_frames_validation PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_link_libraries(floating_frames_validation PRIVATE flexbeam::flexbeam)
+
+# Non-uniform sections: stepped and tapered beams against closed forms and a
+# shooting solution (the references and cases are shared with the tests).
+add_executable(nonuniform_validation nonuniform_validation.cpp)
+target_include_directories(nonuniform_validation PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_compile_definitions(nonuniform_validation PRIVATE FLEXBEAM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_link_libraries(nonuniform_validation PRIVATE flexbeam_validation_harness)

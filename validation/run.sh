@@ -9,6 +9,8 @@
 #   3. validates 3-D beams: rotating cantilever frequencies (Wright et al. 1982),
 #      hub radius and tip mass, propeller moment, spin-up droop
 #                                                          -> report.md, summary.json "beam3d"
+#      and non-uniform sections: stepped and tapered beams against a closed
+#      form and a shooting solution, the example blade -> report.md, summary.json "nonuniform"
 #   4. loads along the beam: root moment and hub reaction of Examples 4.1 and
 #      4.2, mesh convergence of both methods, cost       -> report.md, summary.json "loads"
 #   5. measures the cost per right-hand side (Google Benchmark) and the
@@ -39,7 +41,8 @@ bash "$root/.ci/install-deps.sh"
 jobs="$(nproc 2>/dev/null || echo 2)"
 cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$root/build" -j "$jobs" --target paper_validation links_validation floating_frames_validation \
-    beam3d_validation loads_validation flexible_slider_crank bench_rhs performance
+    beam3d_validation nonuniform_validation loads_validation flexible_slider_crank tapered_blade \
+    bench_rhs performance
 out="$root/build/validation"
 mkdir -p "$out"
 # Debian's interpreter: python3-matplotlib installs for /usr/bin/python3, which may
@@ -103,9 +106,13 @@ tail -n 2 "$out/slider_crank.txt"
 checked floating_frames_validation
 "$py" "$root/validation/make_floating_frames.py" "$out"
 
-begin 2 "3-D beams (rotating cantilever vs Wright et al., propeller moment, droop)"
+begin 2 "3-D beams and non-uniform sections (rotating cantilever vs Wright et al., propeller moment, droop; stepped and tapered beams)"
 checked beam3d_validation
 "$py" "$root/validation/make_beam3d.py" "$out"
+checked nonuniform_validation
+"$py" "$root/validation/make_nonuniform.py" "$out"
+"$root/build/examples/tapered_blade" --csv "$out/data/tapered_blade.csv" > "$out/tapered_blade.txt"
+tail -n 3 "$out/tapered_blade.txt"
 
 begin 3 "loads along the beam (root moment, hub reaction, convergence, cost)"
 checked loads_validation
