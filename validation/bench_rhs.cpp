@@ -14,6 +14,10 @@
 //                           carried body on a Planar (1) / Free (2) mobilizer;
 //                           k = 3: the beam reduced to 3 modes
 //   ThreeLinkChain          three flexible links joined by carried elbows
+//   NonUniform/v            n = 16 beam, v = 0 the uniform section, v = 1 a
+//                           tapered table with a step (5 stations, all inside
+//                           elements): realize to Acceleration, side by side
+//   NonUniformEvaluate/v    the same two beams, BeamModel::evaluate alone
 //   StateCopy/b             copy of a State realized through Stage::Acceleration:
 //                           b = 0 a bare pinned hub (no flexbeam), b = 1 the same
 //                           hub with one n = 16 beam (flexbeam's share of what
@@ -64,7 +68,8 @@ struct Model {
     std::vector<std::unique_ptr<flexbeam::Beam>> beamList;
     SimTK::State state;
 
-    Model(int bodies, bool withBeams, const BeamOptions& o) {
+    Model(int bodies, bool withBeams, const BeamOptions& o,
+          const flexbeam::SectionProfile& profile = section()) {
         SimTK::MobilizedBody parent = matter.Ground();
         for (int i = 0; i < bodies; ++i) {
             SimTK::MobilizedBody::Pin hub(
@@ -75,7 +80,7 @@ struct Model {
             hubs.push_back(hub);
             if (withBeams)
                 beamList.push_back(std::make_unique<flexbeam::Beam>(
-                    beams, hub, SimTK::Transform(SimTK::Vec3(0.121, 0, 0)), section(), o));
+                    beams, hub, SimTK::Transform(SimTK::Vec3(0.121, 0, 0)), profile, o));
             parent = hub;
         }
         state = system.realizeTopology();
@@ -346,5 +351,48 @@ void StateCopy(benchmark::State& st) {
     }
 }
 BENCHMARK(StateCopy)->Arg(0)->Arg(1)->Arg(2);
+
+// The n = 16 beam with a tapered table: mass and stiffnesses falling linearly
+// from the root to the tip, a step at 0.95 m; every station inside an
+// element, so that the operators' assembly is cut at every one.
+flexbeam::SectionProfile taperedTable() {
+    const BeamSection root = section();
+    auto part = [&root](double fm, double fk) {
+        BeamSection r = root;
+        for (double* v : {&r.massPerLength, &r.polarInertiaPerLength, &r.rotaryInertiaY,
+                          &r.rotaryInertiaZ})
+            *v *= fm;
+        for (double* v : {&r.axialStiffness, &r.bendingStiffness, &r.torsionalStiffness})
+            *v *= fk;
+        return r;
+    };
+    return flexbeam::SectionProfile::table(
+        {0.0, 0.41, 0.95, 0.95, 1.8},
+        {part(1.3, 1.8), part(1.15, 1.4), part(1.0, 1.0), part(0.8, 0.7), part(0.5, 0.3)});
+}
+
+void NonUniform(benchmark::State& st) {
+    const flexbeam::SectionProfile profile =
+        st.range(0) == 0 ? flexbeam::SectionProfile(section()) : taperedTable();
+    Model m(1, true, baseOptions(16), profile);
+    for (auto _ : st) {
+        m.realize();
+        benchmark::DoNotOptimize(m.state.getZDot());
+    }
+}
+BENCHMARK(NonUniform)->Arg(0)->Arg(1);
+
+void NonUniformEvaluate(benchmark::State& st) {
+    const flexbeam::SectionProfile profile =
+        st.range(0) == 0 ? flexbeam::SectionProfile(section()) : taperedTable();
+    const flexbeam::BeamModel model(profile, baseOptions(16));
+    const Eigen::VectorXd q = model.staticTipLoadShape(-0.229);
+    const Eigen::VectorXd qd = 0.1 * q;
+    flexbeam::FrameMotion V;
+    V.omega = Eigen::Vector3d(0, 0, 3.473);
+    V.velocity = Eigen::Vector3d(0, 3.473 * 0.121, 0);
+    for (auto _ : st) benchmark::DoNotOptimize(model.evaluate(q, qd, V));
+}
+BENCHMARK(NonUniformEvaluate)->Arg(0)->Arg(1);
 
 BENCHMARK_MAIN();

@@ -167,6 +167,18 @@ def main():
                 "three_flexible_links_ns": three_links},
         # Large deflection: the n = 16 beam in k floating frames over the
         # same beam unsplit, side by side (target <= 2 for k = 4).
+        # Non-uniform sections: the n = 16 beam with a tapered table over the
+        # uniform one, side by side (target <= 1.05): the variation is paid
+        # when the operators are assembled, not per right-hand side.
+        "nonuniform": {
+            "nonuniform_over_uniform_n16": ns(B["NonUniform/1"]) / ns(B["NonUniform/0"])
+            if "NonUniform/1" in B else None,
+            "evaluate_nonuniform_over_uniform_n16":
+                ns(B["NonUniformEvaluate/1"]) / ns(B["NonUniformEvaluate/0"])
+                if "NonUniformEvaluate/1" in B else None,
+            "ns": {k: ns(B[k]) for k in ("NonUniform/0", "NonUniform/1", "NonUniformEvaluate/0",
+                                         "NonUniformEvaluate/1") if k in B},
+            "target": 1.05},
         "floating_frames": {f"{k}_over_unsplit_n16": features[f"floating_frames_{k}"] /
                             features["ccm_base"]
                             for k in ("k2", "k4", "k4_modal2")
@@ -322,6 +334,14 @@ def main():
     base = features.get("ccm_base", float("nan"))
     for k, v in sorted(features.items(), key=lambda kv: kv[1]):
         L.append(f"| {k} | {v / 1e3:.1f} | {v / base:.2f} |")
+    nu = perf["nonuniform"]
+    if nu["nonuniform_over_uniform_n16"] is not None:
+        r_ = nu["nonuniform_over_uniform_n16"]
+        L.append(f"\nA non-uniform section (a tapered table with a step, every station inside an "
+                 f"element) at n = 16 over the uniform one, side by side: realize to Acceleration "
+                 f"**{r_:.3f}** (target <= 1.05: {'met' if r_ <= 1.05 else 'MISSED'}), the beam "
+                 f"evaluation alone {nu['evaluate_nonuniform_over_uniform_n16']:.3f}: the "
+                 "operators keep their band, the variation is paid once at assembly.")
     L.append("\nk beams on the k bodies of a pinned chain (one coupled solve of 6k unknowns):\n")
     L.append("| k | us | per beam |")
     L.append("|---|---|---|")
