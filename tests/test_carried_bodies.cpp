@@ -32,6 +32,7 @@ struct IdentityCase {
     bool axial;
     int modes;
     const char* name;
+    bool tapered = false; // a section table: a linear taper with a step inside an element
 };
 
 // Example 4.1's beam with a heavy tip body (mass ratio ~ 0.7), spun at
@@ -57,6 +58,20 @@ BeamSection softAxial() {
     return s;
 }
 
+SectionProfile sectionOf(const IdentityCase& c) {
+    if (!c.tapered)
+        return softAxial();
+    auto part = [](double f) {
+        BeamSection s = softAxial();
+        s.massPerLength *= f;
+        s.bendingStiffness *= f * f;
+        s.axialStiffness *= f;
+        return s;
+    };
+    return SectionProfile::table({0.0, 0.25, 0.25, 0.5},
+                                 {part(1.4), part(1.1), part(0.8), part(0.5)});
+}
+
 // A hub on a pin about z carrying one beam; the tip is either the built-in
 // tip mass or a carried Simbody body.
 struct PinnedCarrier {
@@ -78,8 +93,8 @@ struct PinnedCarrier {
             o.tipMass = kTipMass;
             o.tipRotaryInertia = kJz;
         }
-        beam = std::make_unique<Beam>(beams, hub, Transform(Vec3(0.05, 0, 0)),
-                                      softAxial(), o);
+        beam = std::make_unique<Beam>(beams, hub, Transform(Vec3(0.05, 0, 0)), sectionOf(c),
+                                      o);
         if (carrier == Carrier::TipMass)
             return;
         const SimTK::Body::Rigid body(
@@ -153,7 +168,9 @@ INSTANTIATE_TEST_SUITE_P(
                       IdentityCase{DeformationModel::TLM, false, 0, "TLM"},
                       IdentityCase{DeformationModel::TLM, true, 0, "TLM_axial"},
                       IdentityCase{DeformationModel::CCM, false, 2, "CCM_modal2"},
-                      IdentityCase{DeformationModel::TLM, true, 3, "TLM_axial_modal3"}),
+                      IdentityCase{DeformationModel::TLM, true, 3, "TLM_axial_modal3"},
+                      IdentityCase{DeformationModel::CCM, true, 0, "CCM_axial_tapered", true},
+                      IdentityCase{DeformationModel::TLM, false, 2, "TLM_modal2_tapered", true}),
     [](const ::testing::TestParamInfo<IdentityCase>& i) {
         return std::string(i.param.name);
     });

@@ -14,6 +14,7 @@ struct Collector : SimTK::DecorativeGeometryImplementation {
     struct Tube {
         int body;
         SimTK::Vec3 start, end, color;
+        double radius;
     };
     std::vector<Tube> tubes;
     std::vector<std::pair<SimTK::Vec3, SimTK::Vec3>> spheres; // (centre, colour)
@@ -21,7 +22,8 @@ struct Collector : SimTK::DecorativeGeometryImplementation {
     void implementCylinderGeometry(const SimTK::DecorativeCylinder& c) override {
         const SimTK::Transform& X = c.getTransform();
         const SimTK::Vec3 half = X.R() * SimTK::Vec3(0, c.getHalfHeight(), 0);
-        tubes.push_back({c.getBodyId(), X.p() - half, X.p() + half, c.getColor()});
+        tubes.push_back(
+            {c.getBodyId(), X.p() - half, X.p() + half, c.getColor(), c.getRadius()});
     }
     void implementSphereGeometry(const SimTK::DecorativeSphere& s) override {
         spheres.emplace_back(s.getTransform().p(), s.getColor());
@@ -97,6 +99,33 @@ TEST(Decorations, DeformedBeamIsATubeAlongItsCentreLineEndingAtTheTip) {
     // Nothing of the deformed beam when the user turns it off.
     sc.m.beams.setShowDeformedShape(false);
     EXPECT_TRUE(draw(sc.m.system, sc.s).tubes.empty());
+}
+
+TEST(Decorations, AVaryingSectionIsDrawnWithTheRadiusOfItsMassPerLength) {
+    // rho falls from 2 to 0.5 kg/m: the tube's radius from r to r/2 (a solid
+    // section of the local mass), uniform beams keep the radius they are given.
+    BeamSection root = test::example2Section(), tip = root;
+    root.massPerLength = 2.0;
+    tip.massPerLength = 0.5;
+    BeamOptions o;
+    o.length = 1.8;
+    o.numElements = 4;
+    test::PinnedHubModel m(1.16, 0.121, SectionProfile::table({0.0, 1.8}, {root, tip}), o);
+    BeamDrawing d;
+    d.radius = 0.02;
+    m.beams.setDrawing(d);
+    SimTK::State s = m.system.realizeTopology();
+    m.system.realize(s, SimTK::Stage::Position);
+    const Collector c = draw(m.system, s);
+    ASSERT_EQ(c.tubes.size(), 16u);
+    for (std::size_t k = 0; k < c.tubes.size(); ++k) {
+        const double x0 = 1.8 * k / 16, x1 = 1.8 * (k + 1) / 16;
+        auto r = [](double x) { return 0.02 * std::sqrt((2.0 - 1.5 * x / 1.8) / 2.0); };
+        EXPECT_NEAR(c.tubes[k].radius, 0.5 * (r(x0) + r(x1)), 1e-12) << k;
+    }
+    Scene sc;
+    for (const auto& t : draw(sc.m.system, sc.s).tubes)
+        EXPECT_DOUBLE_EQ(t.radius, 0.01 * 1.8);
 }
 
 TEST(Decorations, MagnificationScalesTheDrawnDeflectionOnly) {
