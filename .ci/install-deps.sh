@@ -4,9 +4,12 @@
 set -euo pipefail
 # xvfb and x11-apps (xwd): the test that opens the Visualizer on a virtual
 # X display and checks a screenshot. doxygen: the docs target and its test
-# (optional for a build: without it there is no docs target).
+# (optional for a build: without it there is no docs target). slurm-wlm and
+# munge: the test that runs a sweep as a job array on a single-node Slurm
+# cluster started on this machine (tests/slurm/), and the validation's
+# measurement of the scheduler's cost per job.
 packages=(cmake make g++ libsimbody-dev libeigen3-dev libgtest-dev libbenchmark-dev
-          python3 python3-numpy python3-matplotlib xvfb x11-apps doxygen)
+          python3 python3-numpy python3-matplotlib xvfb x11-apps doxygen slurm-wlm munge)
 missing=()
 for p in "${packages[@]}"; do
     if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then

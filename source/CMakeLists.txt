@@ -23,6 +23,8 @@ add_library(flexbeam
     flexbeam/Visualization.cpp
     flexbeam/HistoryRecorder.cpp
     flexbeam/Integrators.cpp
+    flexbeam/Sweep.cpp
+    flexbeam/SweepFiles.cpp
 )
 add_library(flexbeam::flexbeam ALIAS flexbeam)
 target_include_directories(flexbeam PUBLIC

@@ -33,6 +33,20 @@ flexbeam_test(test_floating_frames)
 flexbeam_test(test_history_recorder)
 flexbeam_test(test_nonuniform)
 flexbeam_test(test_section_table)
+flexbeam_test(test_sweep)
+
+# Shards of a sweep in separate processes, and on a local Slurm cluster
+# (skipped, with the reason, where Slurm cannot start: it needs root and the
+# Debian packages slurm-wlm and munge, which tests/run.sh installs).
+add_executable(sweep_demo sweep_demo.cpp)
+target_link_libraries(sweep_demo PRIVATE flexbeam::flexbeam)
+target_include_directories(sweep_demo PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME Sweep.ShardsInSeparateProcessesMergeToTheUnshardedRun
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep/check_shards.sh $<TARGET_FILE:sweep_demo>)
+add_test(NAME Sweep.SlurmJobArrayOnALocalClusterMergesToTheUnshardedRun
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/check_slurm.sh $<TARGET_FILE:sweep_demo>)
+set_tests_properties(Sweep.SlurmJobArrayOnALocalClusterMergesToTheUnshardedRun PROPERTIES
+                     SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
 
 # The exported CMake package works for a downstream Release build.
 add_test(NAME InstalledPackage.ConsumerBuildsAndRunsInRelease

@@ -9,5 +9,6 @@ Umbrella header: the whole public API of flexbeam. */
 #include "flexbeam/HistoryRecorder.h"
 #include "flexbeam/Integrators.h"
 #include "flexbeam/SectionProfile.h"
+#include "flexbeam/Sweep.h"
 #include "flexbeam/Visualization.h"
 #endif
