@@ -385,7 +385,7 @@ int main(int argc, char** argv) {
                 runs.push_back(std::move(r));
             }
         std::size_t done = 0;
-        flexbeam::validation::runParallel(
+        flexbeam::parallelFor(
             runs.size(), cl.threads, [&](std::size_t i) { runDroop(runs[i], blade); },
             [&](std::size_t i) {
                 std::printf("D. spin-up %s done (%zu/%zu)\n", runs[i].key.c_str(), ++done,

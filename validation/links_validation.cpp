@@ -302,7 +302,7 @@ int main(int argc, char** argv) {
         }
         // Worker threads, one independent Simbody system per run.
         std::size_t done = 0;
-        flexbeam::validation::runParallel(
+        flexbeam::parallelFor(
             runs.size(), cl.threads, [&](std::size_t i) { runArm(runs[i], arm); },
             [&](std::size_t i) {
                 std::printf("links: %s done (%zu/%zu)\n", runs[i].key.c_str(), ++done,

@@ -207,7 +207,7 @@ int main(int argc, char** argv) {
         for (const LoadRun& r : runs) total += cost(r);
         std::size_t done = 0;
         const auto wall0 = std::chrono::steady_clock::now();
-        validation::runParallel(
+        flexbeam::parallelFor(
             runs.size(), cl.threads,
             [&](std::size_t i) {
                 runLoads(runs[i], runs[i].key.rfind("ex2", 0) == 0 && runs[i].n == 16);

@@ -29,6 +29,38 @@ def outcome(r):
     return "ok"
 
 
+def sweeps_entry(out):
+    """performance.json "sweeps" from validation/slurm/measure_sweeps.sh's
+    files: thread scaling of a 32-case sweep, the sweep machinery's overhead
+    per case, and the same sweep as a local Slurm job array."""
+    paths = [os.path.join(out, f"sweep_threads{t}.json") for t in (1, 2)]
+    if not all(os.path.exists(p) for p in paths):
+        return None
+    t1, t2 = (json.load(open(p)) for p in paths)
+    n = len(t1["records"])
+    case_sum = sum(r["wall_s"] for r in t1["records"])
+    same = [r["values"] for r in t1["records"]] == [r["values"] for r in t2["records"]]
+    e = {"cases": n, "wall_1_thread_s": t1["wall_s"], "wall_2_threads_s": t2["wall_s"],
+         "speedup_2_threads": t1["wall_s"] / t2["wall_s"],
+         "mean_case_s": case_sum / n,
+         # On one thread the sweep's wall time is the cases' own plus the
+         # machinery's (pool, records, progress): the difference per case.
+         "overhead_per_case_s": (t1["wall_s"] - case_sum) / n,
+         "overhead_fraction_of_case": (t1["wall_s"] - case_sum) / case_sum,
+         "results_identical_1_and_2_threads": same,
+         "target_overhead_fraction": 0.01}
+    sp = os.path.join(out, "sweep_slurm.json")
+    if os.path.exists(sp):
+        sl = json.load(open(sp))
+        if "wall_s" in sl:
+            sl["over_2_threads"] = sl["wall_s"] / t2["wall_s"]
+            # What the scheduler adds to the slowest shard's own run: the
+            # fixed cost of the job array and its dependent merge job.
+            sl["scheduler_overhead_s"] = sl["wall_s"] - max(sl["shard_wall_s"])
+        e["slurm"] = sl
+    return e
+
+
 def main():
     out = sys.argv[1] if len(sys.argv) > 1 else "build/validation"
     figdir = os.path.join(out, "figures")
@@ -179,6 +211,7 @@ def main():
             "ns": {k: ns(B[k]) for k in ("NonUniform/0", "NonUniform/1", "NonUniformEvaluate/0",
                                          "NonUniformEvaluate/1") if k in B},
             "target": 1.05},
+        "sweeps": sweeps_entry(out),
         "floating_frames": {f"{k}_over_unsplit_n16": features[f"floating_frames_{k}"] /
                             features["ccm_base"]
                             for k in ("k2", "k4", "k4_modal2")
@@ -342,6 +375,26 @@ def main():
                  f"**{r_:.3f}** (target <= 1.05: {'met' if r_ <= 1.05 else 'MISSED'}), the beam "
                  f"evaluation alone {nu['evaluate_nonuniform_over_uniform_n16']:.3f}: the "
                  "operators keep their band, the variation is paid once at assembly.")
+    sw = perf["sweeps"]
+    if sw:
+        L.append(f"\nA sweep of {sw['cases']} cases (`flexbeam::Sweep`, the demonstration cases of "
+                 f"tests/SweepDemo.h): 1 thread {sw['wall_1_thread_s']:.2f} s, 2 threads "
+                 f"{sw['wall_2_threads_s']:.2f} s (speed-up {sw['speedup_2_threads']:.2f}, results "
+                 f"{'identical' if sw['results_identical_1_and_2_threads'] else 'DIFFERENT'}); the "
+                 f"machinery costs {1e3 * sw['overhead_per_case_s']:.2f} ms per case, "
+                 f"{100 * sw['overhead_fraction_of_case']:.2f} % of a case's "
+                 f"{1e3 * sw['mean_case_s']:.0f} ms (target <= 1 %: "
+                 f"{'met' if sw['overhead_fraction_of_case'] <= 0.01 else 'MISSED'}).")
+        sl = sw.get("slurm")
+        if sl and "wall_s" in sl:
+            L.append(f"The same sweep as a job array of {sl['tasks']} shards and a merge job on a "
+                     f"single-node Slurm cluster started here: {sl['wall_s']:.1f} s "
+                     f"({sl['over_2_threads']:.1f}x the 2 threads; the scheduler adds "
+                     f"{sl['scheduler_overhead_s']:.1f} s to the slowest shard's own run), "
+                     f"merged results {'equal to' if sl['merged_equals_threads'] else 'DIFFERENT from'} "
+                     "the threads' bit for bit.")
+        elif sl:
+            L.append(f"The Slurm measurement was skipped: {sl.get('skipped')}.")
     L.append("\nk beams on the k bodies of a pinned chain (one coupled solve of 6k unknowns):\n")
     L.append("| k | us | per beam |")
     L.append("|---|---|---|")

@@ -150,7 +150,7 @@ int main(int argc, char** argv) {
         std::vector<char> fromCache(jobs.size(), 0);
         int finished = 0;
         const auto wall0 = std::chrono::steady_clock::now();
-        flexbeam::validation::runParallel(
+        flexbeam::parallelFor(
             jobs.size(), threads,
             [&](std::size_t j) {
                 bool hit = false;

@@ -4,12 +4,20 @@
 // how it ended) for make_performance.py, which merges it with bench_rhs's
 // Google Benchmark output into OUT/performance.json and performance.md.
 //
-// Usage: performance [--out DIR] [--full] [--threads N]
+// Usage: performance [--out DIR] [--full] [--threads N] [--shard i/N | --merge SHARD.json...]
 //   quick (default): reference FE n = 16 at accuracy 1e-9, 100-period drift;
 //   --full: reference n = 64 at 1e-10, 1000 periods, more variants.
+// Beyond one machine (README, "Beyond one machine"; validation/slurm/): the
+// runs are a flexbeam::Sweep. --shard i/N (or a Slurm array task's
+// environment) runs shard i of N and writes OUT/performance_shard-i-of-N.json
+// (the runs' results and histories) and stops; --merge SHARD.json... puts
+// the shards back together (refusing a missing shard, another study or
+// another build) and goes on as if it had run them: the side-by-side
+// history timings (on this machine) and performance_runs.json.
 #include "PaperExamples.h"
 
 #include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -39,15 +47,74 @@ std::string quoted(const std::string& s) {
 }
 
 
+// A run's result as the numbers of a sweep record (a shard file) and back:
+// wall time, steps, how it ended, and its histories sample by sample.
+flexbeam::SweepOutput encodeRun(const RunResult& r) {
+    flexbeam::SweepOutput o;
+    o.values = {{"wall_s", r.wallSeconds}, {"steps", double(r.steps)},
+                {"diverged", r.diverged ? 1.0 : 0.0}, {"failed", r.failed ? 1.0 : 0.0}};
+    o.message = r.message;
+    const Series& s = r.series;
+    for (const auto& [name, v] : {std::pair<const char*, const std::vector<double>*>{"t", &s.t},
+                                  {"tip", &s.tip}, {"rate", &s.rate}, {"energy", &s.energy}})
+        for (std::size_t i = 0; i < v->size(); ++i)
+            o.values.push_back({std::string(name) + "#" + std::to_string(i), (*v)[i]});
+    return o;
+}
+
+RunResult decodeRun(const flexbeam::SweepRecord& rec, const std::string& key) {
+    RunResult r;
+    r.key = key;
+    r.message = rec.message;
+    if (rec.status == flexbeam::SweepRecord::Status::Failed) { // the case itself threw
+        r.failed = true;
+        return r;
+    }
+    for (const auto& [name, v] : rec.values) {
+        if (name == "wall_s") r.wallSeconds = v;
+        else if (name == "steps") r.steps = long(v);
+        else if (name == "diverged") r.diverged = v != 0;
+        else if (name == "failed") r.failed = v != 0;
+        else {
+            const std::string series = name.substr(0, name.find('#'));
+            std::vector<double>& s = series == "t"     ? r.series.t
+                                     : series == "tip" ? r.series.tip
+                                     : series == "rate" ? r.series.rate
+                                                        : r.series.energy;
+            s.push_back(v); // in order: the record keeps the order written
+        }
+    }
+    return r;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
     try {
-        const CommandLine cl = parseCommandLine(argc, argv);
-        if (!cl.ok) {
-            std::cerr << "usage: performance [--out DIR] [--full] [--threads N]\n";
+        // --shard and --merge are this program's own; the rest is the
+        // validation programs' shared command line.
+        std::vector<std::string> mergeFiles;
+        std::vector<char*> rest{argv[0]};
+        std::string shardText;
+        for (int i = 1; i < argc; ++i) {
+            const std::string a = argv[i];
+            if (a == "--shard" && i + 1 < argc)
+                shardText = argv[++i];
+            else if (a == "--merge") {
+                while (i + 1 < argc && std::string(argv[i + 1]).rfind("--", 0) != 0)
+                    mergeFiles.push_back(argv[++i]);
+            } else
+                rest.push_back(argv[i]);
+        }
+        const CommandLine cl = parseCommandLine(int(rest.size()), rest.data());
+        if (!cl.ok || (!shardText.empty() && !mergeFiles.empty())) {
+            std::cerr << "usage: performance [--out DIR] [--full] [--threads N] "
+                         "[--shard i/N | --merge SHARD.json...]\n";
             return 2;
         }
+        const flexbeam::SweepShard shard = shardText.empty()
+                                               ? flexbeam::SweepShard::fromEnvironment()
+                                               : flexbeam::SweepShard::parse(shardText);
         const std::filesystem::path out = cl.out;
         const bool full = cl.full;
         const unsigned threads = cl.threads;
@@ -346,37 +413,81 @@ int main(int argc, char** argv) {
         // ---- run everything on the worker threads ----------------------------
         // The references are cached (keyed by their inputs and this build);
         // every measured run is run afresh.
-        std::printf("flexbeam performance study: %zu simulations on %u threads (%s set)\n",
-                    jobs.size(), threads, full ? "full" : "quick");
         const flexbeam::validation::RunCache cache(out / "cache");
         std::vector<RunResult> results(jobs.size());
         std::vector<char> fromCache(jobs.size(), 0);
-        // Expected cost of a job, for the time-left estimate: its wall budget
-        // (or the references' typical share).
-        auto cost = [&](std::size_t j) {
-            return jobs[j].group.rfind("reference_", 0) == 0 ? 60.0
-                                                             : std::min(jobs[j].run.maxWallSeconds, 3.0);
+        auto runJob = [&](std::size_t j) {
+            try {
+                bool hit = false;
+                results[j] = jobs[j].group.rfind("reference_", 0) == 0
+                                 ? cache.simulate(jobs[j].key, jobs[j].run, &hit)
+                                 : simulate(jobs[j].key, jobs[j].run);
+                fromCache[j] = hit;
+            } catch (const std::exception& e) { // a model that cannot be built
+                results[j].key = jobs[j].key;
+                results[j].failed = true;
+                results[j].message = std::string("could not build the model: ") + e.what();
+            }
         };
-        double totalCost = 0, doneCost = 0;
-        for (std::size_t j = 0; j < jobs.size(); ++j) totalCost += cost(j);
-        int done = 0;
-        const auto wall0 = std::chrono::steady_clock::now();
-        flexbeam::validation::runParallel(
-            jobs.size(), threads,
-            [&](std::size_t j) {
-                try {
-                    bool hit = false;
-                    results[j] = jobs[j].group.rfind("reference_", 0) == 0
-                                     ? cache.simulate(jobs[j].key, jobs[j].run, &hit)
-                                     : simulate(jobs[j].key, jobs[j].run);
-                    fromCache[j] = hit;
-                } catch (const std::exception& e) { // a model that cannot be built
-                    results[j].key = jobs[j].key;
-                    results[j].failed = true;
-                    results[j].message = std::string("could not build the model: ") + e.what();
-                }
-            },
-            [&](std::size_t j) {
+        // The same runs as a flexbeam::Sweep, for shards and their merge: one
+        // case per job, its inputs every input of the run, so that the case
+        // digest changes with anything that changes a result.
+        std::vector<flexbeam::SweepCase> cases;
+        for (const Job& j : jobs)
+            cases.push_back({j.group + "/" + j.key,
+                             {{"group", j.group}, {"key", j.key}, {"run", describe(j.run)}}});
+        const flexbeam::Sweep sweep(std::string("performance_") + (full ? "full" : "quick"),
+                                    std::move(cases));
+        if (shard.count > 1) {
+            flexbeam::SweepOptions so;
+            so.threads = threads;
+            so.shard = shard;
+            const flexbeam::SweepResults r = sweep.run(
+                [&](const flexbeam::SweepCase& c) {
+                    std::size_t j = 0;
+                    while (sweep.cases()[j].name != c.name) ++j;
+                    runJob(j);
+                    return encodeRun(results[j]);
+                },
+                so);
+            const std::filesystem::path file =
+                out / ("performance_shard-" + std::to_string(shard.index) + "-of-" +
+                       std::to_string(shard.count) + ".json");
+            r.writeJson(file.string());
+            std::printf("performance: shard %s: %zu of %zu runs (%d failed) in %.1f s -> %s\n",
+                        shard.text().c_str(), r.records.size(), jobs.size(), r.failed(),
+                        r.wallSeconds, file.string().c_str());
+            return 0;
+        }
+        if (!mergeFiles.empty()) {
+            const flexbeam::SweepResults m = flexbeam::Sweep::merge(mergeFiles);
+            if (m.caseDigest != sweep.caseDigest() || m.sweep != sweep.name())
+                throw std::runtime_error(
+                    "the shards are of another study ('" + m.sweep + "') than this program's " +
+                    sweep.name() + " (its runs or their inputs differ): run the shards and the "
+                    "merge with the same build and the same set (quick or --full)");
+            if (m.programDigest != flexbeam::programDigest())
+                std::printf("performance: note: the shards were computed by another build of "
+                            "this program (same study, same inputs)\n");
+            for (std::size_t j = 0; j < jobs.size(); ++j)
+                results[j] = decodeRun(m.records[j], jobs[j].key);
+            std::printf("performance: merged %d shards: %zu runs (%d failed)\n", m.mergedShards,
+                        m.records.size(), m.failed());
+        } else {
+            std::printf("flexbeam performance study: %zu simulations on %u threads (%s set)\n",
+                        jobs.size(), threads, full ? "full" : "quick");
+            // Expected cost of a job, for the time-left estimate: its wall budget
+            // (or the references' typical share).
+            auto cost = [&](std::size_t j) {
+                return jobs[j].group.rfind("reference_", 0) == 0
+                           ? 60.0
+                           : std::min(jobs[j].run.maxWallSeconds, 3.0);
+            };
+            double totalCost = 0, doneCost = 0;
+            for (std::size_t j = 0; j < jobs.size(); ++j) totalCost += cost(j);
+            int done = 0;
+            const auto wall0 = std::chrono::steady_clock::now();
+            flexbeam::parallelFor(jobs.size(), threads, runJob, [&](std::size_t j) {
                 doneCost += fromCache[j] ? 0.0 : cost(j);
                 if (fromCache[j]) totalCost -= cost(j);
                 const double elapsed =
@@ -393,6 +504,7 @@ int main(int argc, char** argv) {
                                 .c_str());
                 std::fflush(stdout);
             });
+        }
 
         // ---- Histories: the recorder against stepTo per sample, side by side -
         // Example 4.2 modal k = 1 (20 s, 2000 samples) at the frontier row's

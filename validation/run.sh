@@ -13,8 +13,9 @@
 #      form and a shooting solution, the example blade -> report.md, summary.json "nonuniform"
 #   4. loads along the beam: root moment and hub reaction of Examples 4.1 and
 #      4.2, mesh convergence of both methods, cost       -> report.md, summary.json "loads"
-#   5. measures the cost per right-hand side (Google Benchmark) and the
-#      speed-accuracy / stability study                    -> performance.md, performance.json
+#   5. measures the cost per right-hand side (Google Benchmark), the
+#      speed-accuracy / stability study and sweeps (threads, a local Slurm
+#      job array)                                          -> performance.md, performance.json
 # all in build/validation/ (figures/, data/ beside), and prints summaries.
 # Usage: ./validation/run.sh [--full] [--paper-only]
 #   (default)     the quick set: every step with fewer meshes, variants and
@@ -42,7 +43,7 @@ jobs="$(nproc 2>/dev/null || echo 2)"
 cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$root/build" -j "$jobs" --target paper_validation links_validation floating_frames_validation \
     beam3d_validation nonuniform_validation loads_validation flexible_slider_crank tapered_blade \
-    bench_rhs performance
+    bench_rhs performance sweep_demo
 out="$root/build/validation"
 mkdir -p "$out"
 # Debian's interpreter: python3-matplotlib installs for /usr/bin/python3, which may
@@ -124,6 +125,7 @@ if [ "$paper_only" -eq 0 ]; then
     "$root/build/validation/bench_rhs" --benchmark_min_time="$min_time" \
         --benchmark_out="$out/bench_rhs.json" --benchmark_out_format=json
     "$root/build/validation/performance" --out "$out" "${full[@]}"
+    bash "$root/validation/slurm/measure_sweeps.sh" "$root" "$out"
     "$py" "$root/validation/make_performance.py" "$out"
 fi
 took[$current]=$((SECONDS - step_start))

@@ -285,10 +285,9 @@ SweepResults Sweep::run(const Function& function, const SweepOptions& o) const {
             try {
                 SweepOutput out = function(r.input);
                 r.values = std::move(out.values);
-                if (out.diverged) {
+                r.message = std::move(out.message);
+                if (out.diverged)
                     r.status = SweepRecord::Status::Diverged;
-                    r.message = out.message;
-                }
             } catch (const std::exception& e) {
                 r.status = SweepRecord::Status::Failed;
                 r.message = e.what();

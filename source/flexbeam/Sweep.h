@@ -46,7 +46,8 @@ struct SweepCase {
 
 /** What the function of a sweep returns for one case: named numbers in a
 fixed order (SI units in the names are the caller's convention, e.g.
-"tip_m"), and, for a run that diverged, diverged = true with its message. */
+"tip_m"), and, for a run that diverged, diverged = true with its message
+(a completed case may carry a note in message too). */
 struct SweepOutput {
     std::vector<std::pair<std::string, double>> values;
     bool diverged = false;
@@ -60,7 +61,7 @@ struct SweepRecord {
     int index = 0; ///< position in the sweep's full case list
     SweepCase input;
     Status status = Status::Completed;
-    std::string message;  ///< the divergence's or the exception's message
+    std::string message;  ///< the divergence's or the exception's message (or a note)
     double wallSeconds = 0; ///< the case's own wall time, s (not part of the identity)
     std::vector<std::pair<std::string, double>> values;
 };

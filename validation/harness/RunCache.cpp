@@ -67,8 +67,8 @@ RunResult RunCache::simulate(const std::string& key, const HubBeamRun& r, bool* 
         return validation::simulate(key, r);
     }
     const std::string id =
-        "exe " + std::to_string(executableDigest()) + " key " + key + " " + describe(r);
-    const std::filesystem::path file = dir_ / (hex(fnv1a(id)) + ".run");
+        "exe " + std::to_string(flexbeam::programDigest()) + " key " + key + " " + describe(r);
+    const std::filesystem::path file = dir_ / (hex(flexbeam::fnv1a64(id)) + ".run");
     RunResult out;
     if (load(file, id, out)) {
         if (cached) *cached = true;
