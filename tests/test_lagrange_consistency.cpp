@@ -10,7 +10,7 @@
 //    hub reaction is the Euler-Poincare rate of change of the momentum,
 //    both by finite differences along a trajectory;
 //  - quadratic drag at q = 0 reduces to the paper's matrices (42)-(45).
-#include "TestSupport.h"
+#include "NonUniformCases.h"
 
 #include <gtest/gtest.h>
 
@@ -88,18 +88,7 @@ BeamModel makeModel(const Case& c) {
         return BeamModel(s, o, bodies);
     // Every property varies, linearly between stations inside elements
     // (nodes at 0.2, 0.55, 0.8) and with a step at 0.7 m.
-    auto scaled = [&s](double fm, double fk) {
-        BeamSection r = s;
-        r.massPerLength *= fm;
-        r.polarInertiaPerLength *= fm;
-        r.rotaryInertiaY *= fm;
-        r.rotaryInertiaZ *= fm;
-        r.axialStiffness *= fk;
-        r.bendingStiffness *= fk;
-        r.outOfPlaneBendingStiffness *= fk;
-        r.torsionalStiffness *= fk;
-        return r;
-    };
+    auto scaled = [&s](double fm, double fk) { return test::scaledSection(s, fm, fk); };
     const SectionProfile table = SectionProfile::table(
         {0.0, 0.3, 0.7, 0.7, 1.2},
         {scaled(1.6, 2.0), scaled(1.2, 1.5), scaled(0.9, 0.8), scaled(0.5, 0.4),

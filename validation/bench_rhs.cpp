@@ -113,14 +113,18 @@ void RealizeAcceleration(benchmark::State& st) {
 }
 BENCHMARK(RealizeAcceleration)->RangeMultiplier(2)->Range(4, 512);
 
-void BeamEvaluate(benchmark::State& st) {
-    const flexbeam::BeamModel model(section(), baseOptions(int(st.range(0))));
+// BeamModel::evaluate of @p model at Example 4.2's initial state.
+void evaluateLoop(benchmark::State& st, const flexbeam::BeamModel& model) {
     const Eigen::VectorXd q = model.staticTipLoadShape(-0.229);
     const Eigen::VectorXd qd = 0.1 * q;
     flexbeam::FrameMotion V;
     V.omega = Eigen::Vector3d(0, 0, 3.473);
     V.velocity = Eigen::Vector3d(0, 3.473 * 0.121, 0);
     for (auto _ : st) benchmark::DoNotOptimize(model.evaluate(q, qd, V));
+}
+
+void BeamEvaluate(benchmark::State& st) {
+    evaluateLoop(st, flexbeam::BeamModel(section(), baseOptions(int(st.range(0)))));
     st.counters["n"] = double(st.range(0));
 }
 BENCHMARK(BeamEvaluate)->RangeMultiplier(2)->Range(4, 512);
@@ -385,13 +389,7 @@ BENCHMARK(NonUniform)->Arg(0)->Arg(1);
 void NonUniformEvaluate(benchmark::State& st) {
     const flexbeam::SectionProfile profile =
         st.range(0) == 0 ? flexbeam::SectionProfile(section()) : taperedTable();
-    const flexbeam::BeamModel model(profile, baseOptions(16));
-    const Eigen::VectorXd q = model.staticTipLoadShape(-0.229);
-    const Eigen::VectorXd qd = 0.1 * q;
-    flexbeam::FrameMotion V;
-    V.omega = Eigen::Vector3d(0, 0, 3.473);
-    V.velocity = Eigen::Vector3d(0, 3.473 * 0.121, 0);
-    for (auto _ : st) benchmark::DoNotOptimize(model.evaluate(q, qd, V));
+    evaluateLoop(st, flexbeam::BeamModel(profile, baseOptions(16)));
 }
 BENCHMARK(NonUniformEvaluate)->Arg(0)->Arg(1);
 

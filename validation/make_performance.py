@@ -196,7 +196,12 @@ def main():
                 "features_n16_ns": features, "chain_ns": chain,
                 "carried_ns": {f"carrier{c}_modes{m}": v for (c, m), v in carried.items()},
                 "carried_over_tip_mass": carried_ratio,
-                "three_flexible_links_ns": three_links},
+                "three_flexible_links_ns": three_links,
+                # side by side in one run: the ratio holds when the machine's
+                # speed does not (the absolute time moved 74 -> 117 us).
+                "three_flexible_links_over_one_beam_n16":
+                    three_links / features["ccm_base"]
+                    if three_links and "ccm_base" in features else None},
         # Large deflection: the n = 16 beam in k floating frames over the
         # same beam unsplit, side by side (target <= 2 for k = 4).
         # Non-uniform sections: the n = 16 beam with a tapered table over the

@@ -34,8 +34,8 @@ namespace flexbeam {
 /** One case: a name unique within its sweep and its inputs as (key, value)
 text pairs, recorded with its results. */
 struct SweepCase {
-    std::string name;
-    std::vector<std::pair<std::string, std::string>> inputs;
+    std::string name; ///< unique within the sweep, not empty
+    std::vector<std::pair<std::string, std::string>> inputs; ///< (key, value) in order
     /** The value of input @p key; throws std::invalid_argument naming the
     case and the key if there is none. */
     const std::string& input(const std::string& key) const;
@@ -49,27 +49,31 @@ fixed order (SI units in the names are the caller's convention, e.g.
 "tip_m"), and, for a run that diverged, diverged = true with its message
 (a completed case may carry a note in message too). */
 struct SweepOutput {
-    std::vector<std::pair<std::string, double>> values;
-    bool diverged = false;
-    std::string message;
+    std::vector<std::pair<std::string, double>> values; ///< (name, value) in order
+    bool diverged = false; ///< the run diverged (recorded as such, not as completed)
+    std::string message;   ///< why it diverged, or a note
 };
 
 /** One case's record in the results. */
 struct SweepRecord {
-    /** Completed; diverged (the function said so); failed (it threw). */
-    enum class Status { Completed, Diverged, Failed };
+    /** How a case ended. */
+    enum class Status {
+        Completed, ///< the function returned
+        Diverged,  ///< the function returned, saying the run diverged
+        Failed     ///< the function threw
+    };
     int index = 0; ///< position in the sweep's full case list
-    SweepCase input;
-    Status status = Status::Completed;
+    SweepCase input;                   ///< the case as given
+    Status status = Status::Completed; ///< how it ended
     std::string message;  ///< the divergence's or the exception's message (or a note)
     double wallSeconds = 0; ///< the case's own wall time, s (not part of the identity)
-    std::vector<std::pair<std::string, double>> values;
+    std::vector<std::pair<std::string, double>> values; ///< what the function returned
 };
 
 /** Shard @p index of @p count (0 <= index < count). */
 struct SweepShard {
-    int index = 0;
-    int count = 1;
+    int index = 0; ///< i, in [0, count)
+    int count = 1; ///< N >= 1
     /** "i/N"; throws std::invalid_argument naming the text and the rule. */
     static SweepShard parse(const std::string& text);
     /** From a Slurm job array's environment: SLURM_ARRAY_TASK_ID with
@@ -139,8 +143,8 @@ public:
     /** @p name identifies the sweep in its results; the case names must be
     unique and not empty (std::invalid_argument otherwise). */
     Sweep(std::string name, std::vector<SweepCase> cases);
-    const std::string& name() const { return name_; }
-    const std::vector<SweepCase>& cases() const { return cases_; }
+    const std::string& name() const { return name_; }              ///< as given
+    const std::vector<SweepCase>& cases() const { return cases_; } ///< as given, in order
     /** 64-bit FNV-1a digest of the name and of every case's name and inputs,
     in order: the sweep's identity in shard files. */
     std::uint64_t caseDigest() const { return digest_; }

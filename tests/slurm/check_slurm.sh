@@ -25,22 +25,7 @@ set -e
 t0=$(date +%s.%N)
 "$demo" run "$work/all.json" --cases "$cases" --threads 1 --quiet
 t1=$(date +%s.%N)
-cat > "$work/shard.sbatch" << JOB
-#!/bin/bash
-#SBATCH --job-name=flexbeam-sweep
-#SBATCH --output=$work/shard-%a.out
-#SBATCH --ntasks=1
-#SBATCH --cpus-per-task=1
-exec "$demo" run "$work/shard-\$SLURM_ARRAY_TASK_ID.json" --cases $cases --quiet
-JOB
-cat > "$work/merge.sbatch" << JOB
-#!/bin/bash
-#SBATCH --job-name=flexbeam-merge
-#SBATCH --output=$work/merge.out
-exec "$demo" merge "$work/merged.json" $work/shard-[0-9]*.json
-JOB
-array=$(sbatch --parsable --array=0-2 "$work/shard.sbatch")
-sbatch --wait --dependency=afterok:"$array" "$work/merge.sbatch" > /dev/null
+bash "$here/submit_demo_sweep.sh" "$demo" "$work" "$cases" 3
 t2=$(date +%s.%N)
 cat "$work/merge.out"
 "$demo" compare "$work/all.json" "$work/merged.json"

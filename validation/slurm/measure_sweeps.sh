@@ -38,21 +38,8 @@ if [ $? -ne 0 ]; then
     exit 0
 fi
 eval "$started"
-cat > "$work/shard.sbatch" << JOB
-#!/bin/bash
-#SBATCH --output=$work/shard-%a.out
-#SBATCH --ntasks=1
-#SBATCH --cpus-per-task=1
-exec "$demo" run "$work/shard-\$SLURM_ARRAY_TASK_ID.json" --cases $cases --quiet
-JOB
-cat > "$work/merge.sbatch" << JOB
-#!/bin/bash
-#SBATCH --output=$work/merge.out
-exec "$demo" merge "$work/merged.json" $work/shard-[0-9]*.json
-JOB
 t0=$(date +%s.%N)
-array=$(sbatch --parsable --array=0-1 "$work/shard.sbatch")
-sbatch --wait --dependency=afterok:"$array" "$work/merge.sbatch" > /dev/null
+bash "$root/tests/slurm/submit_demo_sweep.sh" "$demo" "$work" "$cases" 2
 t1=$(date +%s.%N)
 same=false
 "$demo" compare "$out/sweep_threads1.json" "$work/merged.json" > /dev/null && same=true
