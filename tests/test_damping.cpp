@@ -1,6 +1,6 @@
 // Ladder step 3 (dissipative): with each kind of damping alone the total
 // energy never increases, and the dissipated power the beam reports
-// integrates to the energy lost.
+// integrates to the energy lost; also on a beam whose section varies.
 #include "TestSupport.h"
 
 #include <gtest/gtest.h>
@@ -13,7 +13,22 @@ namespace {
 struct DampingCase {
     const char* name;
     double b1, b2, beta1, beta2;
+    bool tapered = false; // a section table: linear taper, a step inside an element
 };
+
+SectionProfile sectionOf(const DampingCase& c) {
+    const BeamSection s = test::example2Section();
+    if (!c.tapered)
+        return s;
+    auto part = [&s](double f) {
+        BeamSection r = s;
+        r.massPerLength *= f;
+        r.bendingStiffness *= f * f * f;
+        return r;
+    };
+    return SectionProfile::table({0.0, 0.8, 1.1, 1.1, 1.8},
+                                 {part(1.3), part(1.1), part(1.0), part(0.8), part(0.6)});
+}
 
 class Damping : public ::testing::TestWithParam<DampingCase> {};
 
@@ -30,7 +45,7 @@ TEST_P(Damping, EnergyNeverIncreasesAndDissipatedPowerIntegratesToTheLoss) {
     o.linearDrag = c.beta1;
     o.quadraticDrag = c.beta2;
     // Example 4.2: J_H = 1.16 kg m^2, r_A = 0.121 m, 3.473 rad/s, 0.229 m.
-    test::PinnedHubModel m(1.16, 0.121, test::example2Section(), o);
+    test::PinnedHubModel m(1.16, 0.121, sectionOf(c), o);
     State s = m.system.realizeTopology();
     m.hub.setRate(s, 3.473);
     m.beam->setQ(s, toSimTK(m.beam->getModel().staticTipLoadShape(-0.229)));
@@ -71,7 +86,12 @@ INSTANTIATE_TEST_SUITE_P(Kinds, Damping,
                          ::testing::Values(DampingCase{"RayleighMass", 0.056, 0, 0, 0},
                                            DampingCase{"RayleighStiffness", 0, 2e-3, 0, 0},
                                            DampingCase{"LinearDrag", 0, 0, 0.3, 0},
-                                           DampingCase{"QuadraticDrag", 0, 0, 0, 0.5}),
+                                           DampingCase{"QuadraticDrag", 0, 0, 0, 0.5},
+                                           // b1 M(x), b2 K(x) and drag on a varying section.
+                                           DampingCase{"RayleighMassTapered", 0.056, 0, 0, 0, true},
+                                           DampingCase{"RayleighStiffnessTapered", 0, 2e-3, 0, 0,
+                                                       true},
+                                           DampingCase{"DragTapered", 0, 0, 0.3, 0.5, true}),
                          [](const ::testing::TestParamInfo<DampingCase>& i) {
                              return std::string(i.param.name);
                          });
