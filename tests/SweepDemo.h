@@ -9,6 +9,7 @@
 #include "TestSupport.h"
 
 #include <cstdio>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -62,6 +63,34 @@ inline SweepOutput runDemoCase(const SweepCase& c) {
                   {"hub_rate_rad_s", m.hub.getRate(ts.getState())},
                   {"steps", double(integ.getNumStepsTaken())}};
     return out;
+}
+
+/// Whether @p a and @p b hold the same records: index, name, inputs,
+/// status, message and values bit for bit (wall times aside); @p why names
+/// the first difference.
+inline bool sameRecords(const SweepResults& a, const SweepResults& b,
+                        std::string* why = nullptr) {
+    if (a.records.size() != b.records.size()) {
+        if (why)
+            *why = std::to_string(a.records.size()) + " against " +
+                   std::to_string(b.records.size()) + " records";
+        return false;
+    }
+    for (std::size_t i = 0; i < a.records.size(); ++i) {
+        const SweepRecord &x = a.records[i], &y = b.records[i];
+        bool same = x.index == y.index && x.input.name == y.input.name &&
+                    x.input.inputs == y.input.inputs && x.status == y.status &&
+                    x.message == y.message && x.values.size() == y.values.size();
+        for (std::size_t k = 0; same && k < x.values.size(); ++k)
+            same = x.values[k].first == y.values[k].first &&
+                   std::memcmp(&x.values[k].second, &y.values[k].second, sizeof(double)) == 0;
+        if (!same) {
+            if (why)
+                *why = "record " + std::to_string(i) + " ('" + x.input.name + "')";
+            return false;
+        }
+    }
+    return true;
 }
 
 } // namespace flexbeam::test

@@ -20,27 +20,15 @@ using namespace flexbeam;
 namespace {
 
 int compare(const SweepResults& a, const SweepResults& b) {
-    auto differ = [](const std::string& what) {
-        std::cout << "differ: " << what << "\n";
-        return 1;
-    };
+    std::string why;
     if (a.sweep != b.sweep || a.caseDigest != b.caseDigest || a.totalCases != b.totalCases)
-        return differ("the sweeps");
-    if (a.records.size() != b.records.size())
-        return differ(std::to_string(a.records.size()) + " against " +
-                      std::to_string(b.records.size()) + " records");
-    for (std::size_t i = 0; i < a.records.size(); ++i) {
-        const SweepRecord &x = a.records[i], &y = b.records[i];
-        if (x.index != y.index || x.input.name != y.input.name || x.input.inputs != y.input.inputs ||
-            x.status != y.status || x.message != y.message || x.values.size() != y.values.size())
-            return differ("record " + std::to_string(i) + " ('" + x.input.name + "')");
-        for (std::size_t k = 0; k < x.values.size(); ++k)
-            if (x.values[k].first != y.values[k].first ||
-                std::memcmp(&x.values[k].second, &y.values[k].second, sizeof(double)) != 0)
-                return differ("record " + std::to_string(i) + " value " + x.values[k].first);
+        why = "the sweeps";
+    else if (test::sameRecords(a, b, &why)) {
+        std::cout << "equal: " << a.records.size() << " records, bit for bit\n";
+        return 0;
     }
-    std::cout << "equal: " << a.records.size() << " records, bit for bit\n";
-    return 0;
+    std::cout << "differ: " << why << "\n";
+    return 1;
 }
 
 } // namespace

@@ -382,16 +382,10 @@ TEST(NonUniform, FloatingFramePiecesTakeTheirSliceOfTheTable) {
         SectionProfile::table({0.0, 0.5, 1.1, 1.1, L},
                               {s, scaledSection(s, 0.8, 0.6), scaledSection(s, 0.6, 0.4),
                                scaledSection(s, 0.3, 0.2), scaledSection(s, 0.25, 0.1)});
-    SimTK::MultibodySystem system;
-    SimTK::SimbodyMatterSubsystem matter(system);
-    BeamSubsystem beams(system);
-    SimTK::MobilizedBody::Pin hub(
-        matter.Ground(), SimTK::Transform(),
-        SimTK::Body::Rigid(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::Inertia(1))),
-        SimTK::Transform());
     BeamOptions o = options(L, 6);
     o.floatingFrames = 3;
-    const Beam beam(beams, hub, SimTK::Transform(), table, o);
+    const test::PinnedHubModel m(1.0, 0.0, table, o);
+    const Beam& beam = *m.beam;
     ASSERT_EQ(beam.getNumPieces(), 3);
     for (int i = 0; i < 3; ++i) {
         const Beam piece = beam.getPiece(i);

@@ -3,7 +3,7 @@
 // summation at the root against the hub reaction of the equations of
 // motion, the displacement method's convergence, modal beams and bad input.
 
-#include "TestSupport.h"
+#include "NonUniformCases.h"
 
 #include <gtest/gtest.h>
 
@@ -198,15 +198,7 @@ TEST(SectionLoads, ForceSummationAtTheRootIsTheHubReaction) {
     // A varying section too: every property linear between stations inside
     // elements, with a step.
     const BeamSection s = section3d();
-    auto part = [&s](double f) {
-        BeamSection r = s;
-        for (double* v : {&r.massPerLength, &r.polarInertiaPerLength, &r.rotaryInertiaY,
-                          &r.rotaryInertiaZ, &r.bendingStiffness,
-                          &r.outOfPlaneBendingStiffness, &r.torsionalStiffness,
-                          &r.axialStiffness})
-            *v *= f;
-        return r;
-    };
+    auto part = [&s](double f) { return test::scaledSection(s, f, f); };
     const SectionProfile varying =
         SectionProfile::table({0.0, 0.5, 1.1, 1.1, 1.8},
                               {part(1.5), part(1.2), part(0.9), part(0.5), part(0.3)});

@@ -159,14 +159,8 @@ TEST(SectionTable, ASpanThatIsNotTheBeamsLengthIsRefused) {
     const SectionProfile p = parse(kGood);
     EXPECT_REFUSED(BeamModel(p, beamOf(2.5)), "blade.csv", "last station is x = 2 m",
                    "BeamOptions.length is 2.5 m");
-    SimTK::MultibodySystem system;
-    SimTK::SimbodyMatterSubsystem matter(system);
-    BeamSubsystem beams(system);
-    SimTK::MobilizedBody::Pin hub(
-        matter.Ground(), SimTK::Transform(),
-        SimTK::Body::Rigid(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::Inertia(1))),
-        SimTK::Transform());
-    EXPECT_REFUSED(Beam(beams, hub, SimTK::Transform(), p, beamOf(1.9)), "blade.csv",
+    // The same through a Beam in a Simbody model.
+    EXPECT_REFUSED(test::PinnedHubModel(1.0, 0.0, p, beamOf(1.9)), "blade.csv",
                    "BeamOptions.length is 1.9 m");
 }
 

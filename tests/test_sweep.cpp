@@ -10,37 +10,14 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 using namespace flexbeam;
+using test::sameRecords;
 
 namespace {
-
-bool sameRecords(const SweepResults& a, const SweepResults& b, std::string* why = nullptr) {
-    if (a.records.size() != b.records.size()) {
-        if (why)
-            *why = "record counts";
-        return false;
-    }
-    for (std::size_t i = 0; i < a.records.size(); ++i) {
-        const SweepRecord &x = a.records[i], &y = b.records[i];
-        bool same = x.index == y.index && x.input.name == y.input.name &&
-                    x.input.inputs == y.input.inputs && x.status == y.status &&
-                    x.message == y.message && x.values.size() == y.values.size();
-        for (std::size_t k = 0; same && k < x.values.size(); ++k)
-            same = x.values[k].first == y.values[k].first &&
-                   std::memcmp(&x.values[k].second, &y.values[k].second, sizeof(double)) == 0;
-        if (!same) {
-            if (why)
-                *why = "record " + std::to_string(i) + " (" + x.input.name + ")";
-            return false;
-        }
-    }
-    return true;
-}
 
 std::string tempDir(const std::string& name) {
     const auto d = std::filesystem::temp_directory_path() /

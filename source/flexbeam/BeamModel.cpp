@@ -124,9 +124,7 @@ BandMatrix assembleStiffness(const BeamMesh& mesh, const SectionProfile& profile
             const double x = a + h * (1 + detail::kGaussX[g]);
             const ElementShape sh = mesh.shapeAt(x);
             const BeamSection section = profile.at(x);
-            const double EIy = std::isnan(section.outOfPlaneBendingStiffness)
-                                   ? section.bendingStiffness
-                                   : section.outOfPlaneBendingStiffness;
+            const double EIy = detail::outOfPlaneStiffnessOf(section);
             const double w = h * detail::kGaussW[g];
             detail::addOuter(K, sh.idx1, sh.dn1, sh.idx1, sh.dn1, w * section.axialStiffness);
             detail::addOuter(K, sh.idx2, sh.ddn2, sh.idx2, sh.ddn2,

@@ -6,6 +6,7 @@ their validation. SI units throughout. */
 
 #include "flexbeam/SectionLoads.h"
 
+#include <cmath>
 #include <limits>
 #include <string>
 #include <vector>
@@ -221,6 +222,12 @@ void validateBeamOptions(const BeamOptions& options);
 int dofsPerNodeOf(const BeamOptions& options);
 
 namespace detail {
+/** EI_y of @p s: outOfPlaneBendingStiffness, or bendingStiffness where that
+is NaN ("as EI_z"); of a section's slope (SectionProfile::slopeAt) alike. */
+inline double outOfPlaneStiffnessOf(const BeamSection& s) {
+    return std::isnan(s.outOfPlaneBendingStiffness) ? s.bendingStiffness
+                                                    : s.outOfPlaneBendingStiffness;
+}
 /** Throws std::invalid_argument "flexbeam: <parameter> must <rule>, got
 <value> <unit>": the one format of every input error. */
 [[noreturn]] void rejectInput(const std::string& parameter, double value,

@@ -136,10 +136,9 @@ SectionLoads BeamModel::elasticSectionLoads(const Eigen::VectorXd& q,
     const BeamSection section = profile_.at(station);
     const BeamSection slope = profile_.slopeAt(station);
     const double EIz = section.bendingStiffness;
-    const bool sameY = std::isnan(section.outOfPlaneBendingStiffness);
-    const double EIy = sameY ? EIz : section.outOfPlaneBendingStiffness;
+    const double EIy = detail::outOfPlaneStiffnessOf(section);
     const double dEIz = slope.bendingStiffness;
-    const double dEIy = sameY ? dEIz : slope.outOfPlaneBendingStiffness;
+    const double dEIy = detail::outOfPlaneStiffnessOf(slope);
     const double kz = detail::dotRow(sh.idx2, sh.ddn2, q);
     const double ky = detail::dotRow(sh.idx3, sh.ddn2, q);
     SectionLoads l;

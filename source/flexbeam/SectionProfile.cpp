@@ -288,9 +288,7 @@ SectionProfile SectionProfile::slice(double a, double b) const {
 
 std::vector<double> SectionProfile::meshFollowingBreaks(double length,
                                                         int numElements) const {
-    std::vector<double> cuts{0.0};
-    cuts.insert(cuts.end(), breaks_.begin(), breaks_.end());
-    cuts.push_back(length);
+    const std::vector<double> cuts = intervalEnds(length);
     const int m = int(cuts.size()) - 1;
     if (numElements < m)
         detail::rejectInput("SectionProfile::meshFollowingBreaks: numElements",
@@ -329,14 +327,16 @@ std::vector<double> SectionProfile::meshFollowingBreaks(double length,
 std::pair<double, double> SectionProfile::meanMassAndStiffness(double L) const {
     if (kind_ == Kind::Uniform)
         return {uniform_.massPerLength, uniform_.bendingStiffness};
-    double rho = 0, EI = 0, a = 0;
-    std::vector<double> cuts = breaks_;
-    cuts.push_back(L);
-    for (double b : cuts) {
-        rho += detail::gaussIntegral(a, b, [&](double x) { return at(x).massPerLength; });
-        EI +=
-            detail::gaussIntegral(a, b, [&](double x) { return at(x).bendingStiffness; });
-        a = b;
+    // One section per Gauss point for both integrals.
+    double rho = 0, EI = 0;
+    const std::vector<double> cuts = intervalEnds(L);
+    for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+        const double a = cuts[i], h = 0.5 * (cuts[i + 1] - a);
+        for (int g = 0; g < detail::kGauss; ++g) {
+            const BeamSection s = at(a + h * (1 + detail::kGaussX[g]));
+            rho += h * detail::kGaussW[g] * s.massPerLength;
+            EI += h * detail::kGaussW[g] * s.bendingStiffness;
+        }
     }
     return {rho / L, EI / L};
 }
@@ -344,6 +344,13 @@ std::pair<double, double> SectionProfile::meanMassAndStiffness(double L) const {
 double SectionProfile::clampedFrequencyEstimate(double L) const {
     const auto [rho, EI] = meanMassAndStiffness(L);
     return 3.516 * std::sqrt(EI / (rho * L * L * L * L));
+}
+
+std::vector<double> SectionProfile::intervalEnds(double L) const {
+    std::vector<double> ends{0.0};
+    ends.insert(ends.end(), breaks_.begin(), breaks_.end());
+    ends.push_back(L);
+    return ends;
 }
 
 std::string SectionProfile::describeRow(int i) const {
@@ -390,9 +397,7 @@ void SectionProfile::validate(const BeamOptions& options) const {
             detail::rejectInput("SectionProfile::function: length", length_, "m",
                                 "equal BeamOptions.length = " + detail::formatNumber(L) +
                                     " m");
-        std::vector<double> cuts{0.0};
-        cuts.insert(cuts.end(), breaks_.begin(), breaks_.end());
-        cuts.push_back(L);
+        const std::vector<double> cuts = intervalEnds(L);
         for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
             const double a = cuts[i], b = cuts[i + 1], h = 0.5 * (b - a);
             std::vector<double> xs;

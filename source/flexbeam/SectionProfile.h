@@ -141,6 +141,8 @@ private:
     std::vector<double> breaks_;
     std::string origin_;
     std::string describeRow(int i) const;
+    /** 0, the breaks, @p L: the ends of the intervals between breaks. */
+    std::vector<double> intervalEnds(double L) const;
 };
 
 /** Checks @p profile (SectionProfile::validate) and @p options. */
