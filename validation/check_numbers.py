@@ -5,24 +5,41 @@ results against those results.
 A quoted figure carries a marker right after it:
 
     ... ratio **0.04**<!-- check performance.json histories.recorder_over_stepto 25% --> ...
+    ... in 21 ms<!-- check performance.json frontier[variant=n4,case=a].wall_s*1000 machine --> ...
 
 The marker names the file in OUT (performance.json, summary.json, ...), the
 path of the value in it (dots; list indices as numbers; ``list[field=value]``
-for the first element of a list with that field; ``{key.with.dots}``), an optional factor
-(``*1000`` for ms from s) and the tolerance: relative (``25%``) or absolute
-(``abs 0.002``), chosen as the noise of the figure (run-to-run for wall times
-and benchmark ratios, round-off for deterministic results). The figure is the
-last number before the marker (ignoring ``*``, ``~``, ``≈``, ``×``, ``%``).
-Exits 1 listing every figure that drifted, every marker whose value is
-missing, and 0 otherwise. Usage: check_numbers.py OUT FILE...
+for the first element of a list with that field; ``{key.with.dots}``), an
+optional factor (``*1000`` for ms from s) and what kind of figure it is:
+
+- a tolerance, relative (``25%``) or absolute (``abs 0.002``): a figure the
+  run must reproduce -- an error, an order, a step count, a converged value
+  (round-off tolerance), or a ratio measured side by side in one run (its
+  run-to-run noise). A figure outside its tolerance is a problem.
+- ``machine``: a property of the machine that measured it -- an absolute
+  wall time, or a speed-up over threads, which depends on the cores and on
+  what else the machine runs. It is printed beside this run's value, with
+  their ratio, and is never a problem: a faster, slower or busier machine is
+  information, not a failure.
+
+A marker on a wall time (a key whose last part contains ``wall`` or ends in
+``_s``, ``_ms``, ``_us``) must be a ``machine`` marker: a tolerance there
+would make the check depend on the machine, and is reported as a problem.
+
+The figure is the last number before the marker (ignoring ``*``, ``~``,
+``≈``, ``×``, ``%``). Exits 1 listing every figure that drifted, every marker
+whose value is missing and every wall time checked with a tolerance, and 0
+otherwise. Usage: check_numbers.py OUT FILE...
 """
 import json
 import os
 import re
 import sys
 
-MARK = re.compile(r"<!--\s*check\s+(\S+)\s+(\S+?)(\*[0-9.eE+-]+)?\s+(abs\s+)?([0-9.eE+-]+)(%?)\s*-->")
+MARK = re.compile(r"<!--\s*check\s+(\S+)\s+(\S+?)(\*[0-9.eE+-]+)?\s+"
+                  r"(?:(machine)|(abs\s+)?([0-9.eE+-]+)(%?))\s*-->")
 NUMBER = re.compile(r"[-−]?\d+(?:[.,]\d+)*(?:\s?[eE][-−+]?\d+)?(?:\s?[×x]\s?10\^?[-−]?\d+)?")
+WALL_KEY = re.compile(r"wall|_s$|_ms$|_us$")
 
 
 def parse_number(text):
@@ -52,18 +69,27 @@ def lookup(data, path):
     return v
 
 
+def last_part(key):
+    parts = re.findall(r"\{[^}]*\}|[^.\[{]+(?:\[[^\]]*\])?", key)
+    return re.sub(r"\[.*\]$", "", parts[-1]) if parts else key
+
+
 def main():
     if len(sys.argv) < 3:
         print(__doc__)
         return 2
     out, files = sys.argv[1], sys.argv[2:]
-    cache, bad, checked = {}, [], 0
+    cache, bad, machine, checked = {}, [], [], 0
     for path in files:
         text = open(path, encoding="utf-8").read()
         for m in MARK.finditer(text):
             line = text.count("\n", 0, m.start()) + 1
             where = f"{os.path.basename(path)}:{line}"
-            source, key, factor, absolute, tol, pct = m.groups()
+            source, key, factor, is_machine, absolute, tol, pct = m.groups()
+            if not is_machine and WALL_KEY.search(last_part(key)):
+                bad.append(f"{where}: {source} {key} is a wall time: mark it 'machine', not "
+                           f"with a tolerance (a wall time depends on the machine)")
+                continue
             before = re.sub(r"<!--.*?-->", "", text[max(0, m.start() - 80):m.start()], flags=re.S)
             numbers = NUMBER.findall(before)
             if not numbers:
@@ -86,14 +112,26 @@ def main():
                 continue
             if factor:
                 value *= float(factor[1:])
+            if is_machine:
+                ratio = f"{value / quoted:.2f}x the quoted figure" if quoted else "quoted 0"
+                machine.append(f"{where}: quoted {quoted:g}, this machine {value:.3g} ({ratio}) "
+                             f"for {source} {key}")
+                continue
             allowed = float(tol) / 100 * abs(value) if pct else float(tol)
             checked += 1
             if abs(quoted - value) > allowed:
                 bad.append(f"{where}: quotes {quoted:g} for {source} {key}, generated "
                            f"{value:.6g} (allowed ±{allowed:.3g})")
+    if machine:
+        print("check_numbers: machine-dependent figures (wall times, thread speed-ups), quoted "
+              "from the machine the README names, beside this machine's (information, never a "
+              "failure):")
+        for m in machine:
+            print("  " + m)
     for b in bad:
         print("check_numbers: " + b)
-    print(f"check_numbers: {checked} quoted figures checked, {len(bad)} problems")
+    print(f"check_numbers: {checked} quoted figures checked, {len(machine)} machine-dependent "
+          f"figures reported, {len(bad)} problems")
     return 1 if bad else 0
 
 

@@ -1,7 +1,10 @@
 #!/bin/bash
 # The check of quoted figures (validation/check_numbers.py) can fail: a
 # figure within its tolerance passes, a drifted one, a missing key and a
-# missing file are each reported and make it exit 1.
+# missing file are each reported and make it exit 1. A wall time ('machine'
+# marker) that differs from the quoted one, by 2x or by 0.5x, passes and is
+# printed beside the quoted figure; a wall time checked with a tolerance is
+# refused.
 set -u
 checker="$1"
 dir=$(mktemp -d)
@@ -9,29 +12,50 @@ trap 'rm -rf "$dir"' EXIT
 cat > "$dir/performance.json" <<'JSON'
 {"histories": {"recorder_over_stepto": 0.041, "ex42_best_1pct_s": 0.0123},
  "rhs": {"n": [4, 8, 16]},
- "frontier": [{"variant": "n4", "case": "a", "wall_s": 3.5}, {"variant": "n4", "case": "b", "wall_s": 1.25}]}
+ "frontier": [{"variant": "n4", "case": "a", "wall_s": 3.5, "steps": 1200},
+              {"variant": "n4", "case": "b", "wall_s": 1.25, "steps": 800}]}
 JSON
 cat > "$dir/good.md" <<'MD'
 ratio **0.04**<!-- check performance.json histories.recorder_over_stepto 25% -->,
-in 12 ms<!-- check performance.json histories.ex42_best_1pct_s*1000 abs 1 -->, n = 16<!-- check performance.json rhs.n.2 0% -->,
-case b in 1.25 s<!-- check performance.json frontier[variant=n4,case=b].wall_s 1% -->.
+n = 16<!-- check performance.json rhs.n.2 0% -->, case b in 800 steps<!-- check performance.json frontier[variant=n4,case=b].steps 1% -->.
+MD
+# The same figures with wall times quoted from a machine twice as slow and
+# one twice as fast as this "run".
+cat > "$dir/times.md" <<'MD'
+ratio **0.04**<!-- check performance.json histories.recorder_over_stepto 25% -->,
+in 24.6 ms<!-- check performance.json histories.ex42_best_1pct_s*1000 machine -->,
+case a in 1.75 s<!-- check performance.json frontier[variant=n4,case=a].wall_s machine -->.
 MD
 cat > "$dir/bad.md" <<'MD'
 ratio **0.06**<!-- check performance.json histories.recorder_over_stepto 25% -->
 gone 3<!-- check performance.json histories.nothing 1% -->
 other 3<!-- check summary.json x 1% -->
+case b in 900 steps<!-- check performance.json frontier[variant=n4,case=b].steps 1% -->
+case b in 1.25 s<!-- check performance.json frontier[variant=n4,case=b].wall_s 60% -->
 MD
 fail=0
 if ! /usr/bin/python3 "$checker" "$dir" "$dir/good.md" > "$dir/good.log"; then
     echo "FAIL: figures within their tolerance were rejected"; cat "$dir/good.log"; fail=1
 fi
-grep -q "4 quoted figures checked, 0 problems" "$dir/good.log" || { echo "FAIL: good.log"; cat "$dir/good.log"; fail=1; }
+grep -q "3 quoted figures checked, 0 machine-dependent figures reported, 0 problems" "$dir/good.log" ||
+    { echo "FAIL: good.log"; cat "$dir/good.log"; fail=1; }
+if ! /usr/bin/python3 "$checker" "$dir" "$dir/times.md" > "$dir/times.log"; then
+    echo "FAIL: wall times that differ from the quoted ones made the check fail"
+    cat "$dir/times.log"; fail=1
+fi
+for pattern in "1 quoted figures checked, 2 machine-dependent figures reported, 0 problems" \
+               "times.md:2: quoted 24.6, this machine 12.3 (0.50x the quoted figure)" \
+               "times.md:3: quoted 1.75, this machine 3.5 (2.00x the quoted figure)"; do
+    grep -qF "$pattern" "$dir/times.log" || { echo "FAIL: missing '$pattern'"; cat "$dir/times.log"; fail=1; }
+done
 if /usr/bin/python3 "$checker" "$dir" "$dir/bad.md" > "$dir/bad.log"; then
     echo "FAIL: drifted figures passed"; fail=1
 fi
 for pattern in "bad.md:1: quotes 0.06 for performance.json histories.recorder_over_stepto, generated 0.041" \
                "bad.md:2: performance.json has no number at histories.nothing" \
-               "bad.md:3: cannot read summary.json"; do
+               "bad.md:3: cannot read summary.json" \
+               "bad.md:4: quotes 900 for performance.json frontier[variant=n4,case=b].steps, generated 800" \
+               "bad.md:5: performance.json frontier[variant=n4,case=b].wall_s is a wall time: mark it 'machine'"; do
     grep -qF "$pattern" "$dir/bad.log" || { echo "FAIL: missing '$pattern'"; cat "$dir/bad.log"; fail=1; }
 done
 [ "$fail" -eq 0 ] && echo "check_numbers self-test passed"
