@@ -269,24 +269,30 @@ int main(int argc, char** argv) {
         // minutes: the chain's springs EI/l make it stiff as m grows).
         const std::vector<int> ms =
             cl.full ? std::vector<int>{8, 16, 32} : std::vector<int>{4, 8, 16};
-        const std::vector<int> ns =
-            cl.full ? std::vector<int>{4, 8, 16} : std::vector<int>{4, 8};
+        // flexbeam's meshes: the quick set runs n = 4 (n = 4 and 8 differ from
+        // the chain by the same amount to the printed digits, 1.665e-2 m at
+        // Theta = 2: the mesh is converged); the full set shows the mesh
+        // convergence with n = 4, 8, 16.
+        auto meshesAt = [&](double) {
+            return cl.full ? std::vector<int>{4, 8, 16} : std::vector<int>{4};
+        };
         for (double Theta : {1.0, 0.5, 2.0}) {
             const std::string sfx = Theta == 1.0 ? "" : Theta == 0.5 ? "_half" : "_double";
             for (int m : ms)
                 runs.push_back({"rfe_m" + std::to_string(m) + sfx, "rfe", m, 0, Theta});
-            for (int n : ns)
+            for (int n : meshesAt(Theta))
                 runs.push_back(
                     {"flexbeam_n" + std::to_string(n) + sfx, "flexbeam", n, 0, Theta});
             if (Theta == 0.5)
                 continue;
-            // Floating frames (large deflection): k pieces per link, FE and
-            // modal pieces (modes per piece). --full adds the slow ones: FE
-            // k = 2 (its junction is stiff at the large swing) and 1-mode
-            // pieces (short pieces' modes are fast).
-            std::vector<std::pair<int, int>> splits{{2, 2}, {4, 0}, {4, 2}};
+            // Floating frames (large deflection): k pieces per link, modal
+            // pieces (modes per piece) and FE pieces. --full adds the slow
+            // ones: FE pieces (k = 4 takes 15 s and agrees with the modal
+            // pieces to the printed digits; k = 2's junction is stiff at the
+            // large swing) and 1-mode pieces (short pieces' modes are fast).
+            std::vector<std::pair<int, int>> splits{{2, 2}, {4, 2}};
             if (cl.full)
-                splits.insert(splits.end(), {{2, 0}, {4, 1}, {8, 1}});
+                splits.insert(splits.end(), {{4, 0}, {2, 0}, {4, 1}, {8, 1}});
             for (const auto& [k, modes] : splits)
                 runs.push_back({"flexbeam_n8_k" + std::to_string(k) +
                                     (modes ? "_modal" + std::to_string(modes) : "") + sfx,
@@ -386,7 +392,8 @@ int main(int argc, char** argv) {
                 first = false;
             }
             j << "\n    }\n  }";
-            const ArmRun& fb = *byKey.at("flexbeam_n8" + sfx);
+            const int nFinest = meshesAt(coarse.Theta).back();
+            const ArmRun& fb = *byKey.at("flexbeam_n" + std::to_string(nFinest) + sfx);
             std::printf("\nTwo-link flexible arm, Theta = %.1f rad (RFE observed order: "
                         "tip1 %.2f, "
                         "tip2 %.2f, elbow %.2f)\n",
@@ -403,9 +410,9 @@ int main(int argc, char** argv) {
                                 rms(r.tip1, ext.tip1), rms(r.tip2, ext.tip2),
                                 rms(r.elbow, ext.elbow), r.wall);
             std::printf(
-                "  flexbeam n = 8: energy budget error %.2e J of motion work %.3f J, "
+                "  flexbeam n = %d: energy budget error %.2e J of motion work %.3f J, "
                 "max attachment error %.2e m\n",
-                fb.energyBudget, fb.motionWork, fb.maxAttachment);
+                nFinest, fb.energyBudget, fb.motionWork, fb.maxAttachment);
         }
         j << ",\n  \"failed_runs\": {";
         for (std::size_t i = 0; i < failedSplits.size(); ++i) {

@@ -176,7 +176,12 @@ int main(int argc, char** argv) {
         const std::vector<int> meshes = cl.full ? std::vector<int>{2, 4, 8, 16, 32}
                                                 : std::vector<int>{2, 4, 8, 16};
         const int nRef = meshes.back();
-        const double duration2 = cl.full ? 20.0 : 6.0;
+        // Quick: the first 3 s of Example 4.2 (three periods of the
+        // fundamental) and 0.3 s of Example 4.1 (the pulse and 0.15 s of
+        // residual vibration): the loads are evaluated at every step end of
+        // an FE beam whose steps are far shorter than the samples, and the
+        // maximum fibre stress costs 50 right-hand sides at n = 16.
+        const double duration2 = cl.full ? 20.0 : 3.0;
         std::vector<LoadRun> runs;
         for (int n : meshes) {
             LoadRun a;
@@ -184,7 +189,7 @@ int main(int argc, char** argv) {
             a.n = n;
             a.run = validation::example1(0.015, DeformationModel::CCM, n);
             if (!cl.full)
-                a.run.duration = 0.5; // the pulse ends at 0.15 s
+                a.run.duration = 0.3; // the pulse ends at 0.15 s
             runs.push_back(a);
             LoadRun b;
             b.key = "ex2_n" + std::to_string(n);

@@ -74,7 +74,7 @@ def main():
         k_cost = math.log(wb / wa) / math.log(mb / ma)
         best = None
         for key, r in runs.items():
-            if r["model"] != "flexbeam" or r.get("n") != 8:
+            if r["model"] != "flexbeam" or r.get("modes") == 3:
                 continue
             err = r["rms_tip1_m"]
             # The chain that reaches the same error (second order in 1/m) and

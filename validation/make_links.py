@@ -30,6 +30,14 @@ def main():
     arm = links["arm"]
     m = arm["rfe_m"]
     cases = {"theta1": "", "theta0.5": "_half"}
+
+    def finest(case):
+        """Key of the finest unsplit FE flexbeam run of a case (the quick set
+        runs n = 4 and 8 at Theta = 1, n = 4 at the other amplitudes)."""
+        runs = links[case]["runs"]
+        n = max(r["n"] for r in runs.values()
+                if r["model"] == "flexbeam" and not r["modes"] and r.get("pieces", 1) == 1)
+        return f"flexbeam_n{n}" + cases.get(case, "")
     data = {}
     for case, sfx in cases.items():
         for key in links[case]["runs"]:
@@ -47,8 +55,9 @@ def main():
                label=f"RFE chain, extrapolated from m = {m[1]}, {m[2]}")
         a.plot(data[f"rfe_m{m[0]}"]["t"], [scale * v for v in data[f"rfe_m{m[0]}"][field]],
                ":", color="tab:gray", label=f"RFE chain, m = {m[0]}")
-        a.plot(data["flexbeam_n8"]["t"], [scale * v for v in data["flexbeam_n8"][field]],
-               "--", color="tab:red", label="flexbeam, n = 8 per link")
+        fb = finest("theta1")
+        a.plot(data[fb]["t"], [scale * v for v in data[fb][field]],
+               "--", color="tab:red", label=f"flexbeam, n = {fb.split('_n')[1]} per link")
         a.set_ylabel(label)
         a.grid(alpha=0.3)
     ax[0].legend(fontsize=8)
@@ -149,15 +158,19 @@ def main():
 
     # Remaining difference: mesh-converged flexbeam vs extrapolated chain,
     # and how it scales with the amplitude.
-    e1 = rel("theta1", "flexbeam_n8", "rms_tip1_m", "tip1_m")
-    e2 = rel("theta0.5", "flexbeam_n8_half", "rms_tip1_m", "tip1_m")
+    e1 = rel("theta1", finest("theta1"), "rms_tip1_m", "tip1_m")
+    e2 = rel("theta0.5", finest("theta0.5"), "rms_tip1_m", "tip1_m")
     a1, a2 = r1["amplitude"]["tip1_m"], r2["amplitude"]["tip1_m"]
     p = math.log(e1 / e2) / math.log(a1 / a2)
     n4 = r1["runs"]["flexbeam_n4"]["rms_tip1_m"]
-    n8 = r1["runs"]["flexbeam_n8"]["rms_tip1_m"]
+    n8 = r1["runs"].get("flexbeam_n8", {}).get("rms_tip1_m")
     L.append(
-        f"flexbeam is mesh-converged here (n = 4 and n = 8 differ from the chain by "
-        f"{n4:.3e} and {n8:.3e} m), so what remains is the model, not the mesh. The "
+        (f"flexbeam is mesh-converged here (n = 4 and n = 8 differ from the chain by "
+         f"{n4:.3e} and {n8:.3e} m)" if n8 is not None else
+         f"flexbeam is mesh-converged here (n = 4 differs from the chain by {n4:.3e} m; n = 4, "
+         f"8 and 16 differ from it by the same amount to four digits in the full set, "
+         f"`--full`, which runs them)")
+        + f", so what remains is the model, not the mesh. The "
         f"RFE chain's kinematics are exact (finite rotations of the pieces), while the CCM keeps "
         f"the beam's kinetic energy to second order in the deformation (paper, section 2) and "
         f"neglects the terms of higher order. How the difference scales with the motion tells "
@@ -211,19 +224,20 @@ def main():
     if "flexbeam_n8_modal3" in data:
         def rms(a, b):
             return math.sqrt(sum((x - y) ** 2 for x, y in zip(a, b)) / len(a))
-        fe, md = data["flexbeam_n8"], data["flexbeam_n8_modal3"]
+        fe, md = data[finest("theta1")], data["flexbeam_n8_modal3"]
         modal_vs_fe = {f: rms(md[f], fe[f]) for f in ("tip1", "tip2", "elbow")}
         summary_links["modal3_vs_fe_n8_rms"] = modal_vs_fe
         L.append(
             "Modal beams with carried bodies use the modes of the FE beam with the carried "
             "inertia at the station (clamped-free, non-rotating). With 3 such modes per link the "
-            f"arm differs from the FE beam (n = 8) by {modal_vs_fe['tip1']:.2e} m (link 1 tip, "
+            f"arm differs from the FE beam ({finest('theta1').split('_')[1]}) by "
+            f"{modal_vs_fe['tip1']:.2e} m (link 1 tip, "
             f"{100 * modal_vs_fe['tip1'] / r1['amplitude']['tip1_m']:.2f} % of its amplitude), "
             f"{modal_vs_fe['tip2']:.2e} m (link 2 tip) and {modal_vs_fe['elbow']:.2e} rad "
             "(elbow), RMS over the run.\n")
-    fb = r1["runs"]["flexbeam_n8"]
+    fb = r1["runs"][finest("theta1")]
     L.append(
-        f"Energy budget of the flexbeam arm (n = 8): E - E0 - (work of the shoulder Motion, "
+        f"Energy budget of the flexbeam arm ({finest('theta1').split('_')[1]}): E - E0 - (work of the shoulder Motion, "
         f"trapezoidal on the 1 ms output grid) stays within {fb['energy_budget_J']:.2e} J of "
         f"{fb['motion_work_J']:.3f} J of work; the carried bodies stay on their sections to "
         f"{fb['max_attachment_error_m']:.1e} m.\n")
@@ -238,8 +252,8 @@ def main():
 
     summary_links.update({
         "rfe_observed_order": {c: links[c]["rfe_observed_order"] for c in cases},
-        "flexbeam_n8_rms_relative": {
-            c: {f: rel(c, "flexbeam_n8" + cases[c], f"rms_{f}_{unit[f]}" if f != "elbow" else "rms_elbow_rad",
+        "flexbeam_finest_rms_relative": {
+            c: {f: rel(c, finest(c), f"rms_{f}_{unit[f]}" if f != "elbow" else "rms_elbow_rad",
                        f"{f}_{unit[f]}" if f != "elbow" else "elbow_rad") for f in ("tip1", "tip2", "elbow")}
             for c in cases},
         "difference_amplitude_exponent": p,

@@ -424,8 +424,15 @@ def main():
 
     L.append("## 2. Speed-accuracy frontier\n")
     rr = runs["reference"]
-    L.append(f"Error = RMS over time of the tip deflection against a reference run (flexbeam FE, "
-             f"n = {rr['n']}, {rr['integrator']}, accuracy {rr['accuracy']:g}). The rigid-segment "
+    ref_model = (f"flexbeam, the n = {rr['n']} FE beam reduced to its {rr['modes']} lowest "
+                 f"clamped modes (quick set: it differs from the FE n = {rr['n']} run by "
+                 f"1.8e-8 m RMS in Example 4.2 and 2.5e-9 m in 4.1, 30x and 80x below the "
+                 f"smallest errors resolved here; the full set's reference is the FE beam)"
+                 if rr.get("modes") else f"flexbeam FE, n = {rr['n']}")
+    L.append(f"Error = RMS over time of the tip deflection against a reference run ({ref_model}, "
+             f"{rr['integrator']}, accuracy {rr['accuracy']:g}). Runs that crawl stop at their "
+             f"budget (quick set: a number of integrator steps, the same on every machine; "
+             f"full set: 600 s wall) and are reported as such. The rigid-segment "
              f"chain is the model a Simbody user would build without flexbeam: N rigid segments, "
              f"pins with rotational springs EI/l, lumped masses, drag and mass-proportional "
              f"damping lumped at the segment centres. This common calibration (hinge at the start "
@@ -595,7 +602,9 @@ def main():
                  "modes are overdamped (zeta_k = b2 omega_k / 2 > 1 above 2000 rad/s): real, "
                  "strongly negative eigenvalues (about -b2 omega_max^2) that bound an explicit "
                  "integrator's step but not an implicit one's. Error: RMS tip difference to the same "
-                 "model at RungeKuttaMerson 1e-10.\n")
+                 "model at RungeKuttaMerson 1e-10 (quick set, FE n = 16: CPodes at 1e-12, which "
+                 "agrees with RungeKuttaMerson 1e-10 to 1.2e-12 m RMS and takes 3 000 steps where "
+                 "RungeKuttaMerson takes 170 000).\n")
         names = sorted({r["model_name"] for r in sd}, key=lambda n: (int(n.split("_")[0][1:]), n))
         integs = sorted({r["integrator"] for r in sd})
         L.append("| model | integrator | accuracy | wall [s] | steps | RMS error [m] |")

@@ -24,6 +24,7 @@
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -89,19 +90,44 @@ int main(int argc, char** argv) {
             HubBeamRun run;
         };
         std::vector<Job> jobs;
+        // The quick set runs the headline mesh reduced to its lowest
+        // kQuickModes clamped modes, except for the two FE runs that the
+        // modal-reduction rows are measured against: an n = 16 FE run's
+        // explicit steps are bounded by the mesh's highest frequencies (15-20 s
+        // each), the reduced one reproduces its tip history to 1e-6 of the
+        // amplitude (RMS; the full set runs both and reports the difference
+        // as "quick_substitution_max_rel_rms").
+        const int kQuickModes = 12;
+        const std::set<std::string> keptFE = {"ex1_mt0.015_ccm_n16", "ex2_ccm_damped_n16"};
+        std::vector<std::pair<std::string, std::string>> substitutions; // FE key, reduced key
+        auto addMeshRun = [&](const std::string& key, HubBeamRun r, int n) {
+            if (n != headline || keptFE.count(key)) {
+                jobs.push_back({key, r});
+                return;
+            }
+            HubBeamRun reduced = r;
+            reduced.options.modal.enabled = true;
+            reduced.options.modal.numModes = kQuickModes;
+            if (full) { // both: the FE run and the quick set's substitute
+                jobs.push_back({key, r});
+                jobs.push_back({key + "_modal" + std::to_string(kQuickModes), reduced});
+                substitutions.emplace_back(key, jobs.back().key);
+            } else
+                jobs.push_back({key, reduced});
+        };
         for (int n : meshes) {
             for (double mt : {0.0, 0.015})
                 for (DeformationModel m : {DeformationModel::CCM, DeformationModel::TLM}) {
                     std::ostringstream k;
                     k << "ex1_mt" << (mt > 0 ? "0.015" : "0") << "_" << modelName(m) << "_n" << n;
-                    jobs.push_back({k.str(), example1(mt, m, n)});
+                    addMeshRun(k.str(), example1(mt, m, n), n);
                 }
             for (bool damped : {true, false})
                 for (DeformationModel m : {DeformationModel::CCM, DeformationModel::TLM}) {
                     std::ostringstream k;
                     k << "ex2_" << modelName(m) << "_" << (damped ? "damped" : "undamped") << "_n"
                       << n;
-                    jobs.push_back({k.str(), example2(damped, m, n, duration2)});
+                    addMeshRun(k.str(), example2(damped, m, n, duration2), n);
                 }
         }
         // Modal reduction (issue 4): Example 4.1 with the tip mass as the
@@ -124,8 +150,9 @@ int main(int argc, char** argv) {
             jobs.push_back({"ex2_modalspin_k" + std::to_string(k), r});
         }
         // Diagnostic: does modelling the axial DOFs (EA of Table 1) change the
-        // damped TLM? (n = 4: the axial modes make this run expensive.)
-        {
+        // damped TLM? (n = 4: the axial modes make this run expensive, 30 s:
+        // full set only.)
+        if (full) {
             HubBeamRun r = example2(true, DeformationModel::TLM, 4, duration2);
             r.options.axialDofs = true;
             jobs.push_back({"ex2_tlm_damped_axial_n4", r});
@@ -324,8 +351,9 @@ int main(int argc, char** argv) {
               << num(cu.maxTip) << "},\n";
             j << "    \"tlm_damped\": {\"f1_hz\": " << num(td.f1) << ", \"max_abs_tip_m\": "
               << num(td.maxTip) << "},\n";
-            j << "    \"tlm_damped_axial_dofs_n4\": {\"max_abs_tip_m\": "
-              << num(maxAbs(results.at("ex2_tlm_damped_axial_n4").series.tip)) << "},\n";
+            if (results.count("ex2_tlm_damped_axial_n4"))
+                j << "    \"tlm_damped_axial_dofs_n4\": {\"max_abs_tip_m\": "
+                  << num(maxAbs(results.at("ex2_tlm_damped_axial_n4").series.tip)) << "},\n";
             j << "    \"tlm_undamped\": {\"bounded\": " << (tu.bounded ? "true" : "false")
               << ", \"max_abs_tip_m\": " << num(tu.maxTip)
               << ", \"diverged_at_s\": " << num(tu.divergedAt) << "},\n";
@@ -393,7 +421,38 @@ int main(int argc, char** argv) {
                  "\"headline_mesh\": "
               << headline << ", \"meshes\": [";
             for (std::size_t i = 0; i < meshes.size(); ++i) j << (i ? ", " : "") << meshes[i];
-            j << "], \"wall_seconds\": " << num(wallTotal) << ", \"threads\": " << threads
+            j << "], \"quick_substitute_modes\": " << kQuickModes
+              << ", \"quick_reduced_modes\": " << (full ? 0 : kQuickModes)
+              << ", \"quick_reduced_runs\": [";
+            {
+                bool firstKey = true;
+                for (const Job& job : jobs)
+                    if (!full && job.run.options.modal.enabled &&
+                        job.run.options.numElements == headline &&
+                        job.key.find("modal") == std::string::npos) {
+                        j << (firstKey ? "" : ", ") << "\"" << job.key << "\"";
+                        firstKey = false;
+                    }
+            }
+            j << "]";
+            // The full set measures what the quick set's substitution changes:
+            // RMS of the tip-history difference over the FE run's amplitude.
+            if (!substitutions.empty()) {
+                double worst = 0;
+                for (const auto& [feKey, redKey] : substitutions) {
+                    const auto& a = results.at(feKey).series.tip;
+                    const auto& b = results.at(redKey).series.tip;
+                    double s = 0;
+                    const std::size_t m = std::min(a.size(), b.size());
+                    for (std::size_t i = 0; i < m; ++i) s += (a[i] - b[i]) * (a[i] - b[i]);
+                    worst = std::max(worst, std::sqrt(s / double(m)) / maxAbs(a));
+                }
+                j << ", \"quick_substitution_max_rel_rms\": " << num(worst);
+                std::printf("quick set substitution (n = %d reduced to %d modes): tip history "
+                            "differs from the FE run by at most %.2e of its amplitude (RMS)\n",
+                            headline, kQuickModes, worst);
+            }
+            j << ", \"wall_seconds\": " << num(wallTotal) << ", \"threads\": " << threads
               << ", \"tlm_undamped_message\": \"";
             const std::string msg =
                 results.at("ex2_tlm_undamped_n" + std::to_string(headline)).message;

@@ -5,7 +5,8 @@
 // Google Benchmark output into OUT/performance.json and performance.md.
 //
 // Usage: performance [--out DIR] [--full] [--threads N] [--shard i/N | --merge SHARD.json...]
-//   quick (default): reference FE n = 16 at accuracy 1e-9, 100-period drift;
+//   quick (default): reference FE n = 16 (its 16 lowest modes) at accuracy
+//   1e-8, 100-period drift, step budgets;
 //   --full: reference n = 64 at 1e-10, 1000 periods, more variants.
 // Beyond one machine (README, "Beyond one machine"; validation/slurm/): the
 // runs are a flexbeam::Sweep. --shard i/N (or a Slurm array task's
@@ -121,14 +122,24 @@ int main(int argc, char** argv) {
         std::filesystem::create_directories(out);
         std::vector<Job> jobs;
         const int refN = full ? 64 : 16;
-        // The quick reference at RKM 1e-7: on the first 2 s of Example 4.2 (n = 16)
-        // it differs from 1e-8 by 1.7e-10 m RMS (1e-8 from 1e-9: 2.7e-11 m),
-        // over 3000x below the smallest error the quick frontier resolves
-        // (6e-7 m, modal k = 8), at 0.63x the steps of 1e-8.
+        // The quick reference: the n = 16 beam reduced to its 16 lowest clamped
+        // modes (of 32) at RKM 1e-7. Against the FE n = 16 beam at 1e-7 (84 s
+        // for Example 4.2, 31 s for 4.1: its steps are bounded by the mesh's
+        // highest frequencies) it differs by 1.8e-8 m RMS in Example 4.2 and
+        // 2.5e-9 m in 4.1 (measured once, 2026-12-18), 30x and 80x below the
+        // smallest errors the quick frontier resolves (6e-7 m and 2e-7 m,
+        // modal k = 8), in 11 s and 13 s. At 1e-7 the FE run itself differs
+        // from 1e-8 by 1.7e-10 m. The full set's reference is FE n = 64 at
+        // 1e-10.
         const double refAccuracy = full ? 1e-10 : 1e-7;
-        // Wall seconds per run (not the references): an integrator that crawls
-        // is reported as such once it has used this much.
-        const double budget = full ? 600 : 10;
+        const int refModes = full ? 0 : 16;
+        // What a run may use (not the references): an integrator that crawls
+        // is reported as such once it has used its budget. The quick set's
+        // budget is a number of steps, so that which runs give up, where,
+        // and after how many steps is the same on every machine; the wall
+        // time is only a safety net there. (The full set keeps its 600 s.)
+        const double budget = full ? 600 : 60;
+        const long stepBudget = full ? 0 : 120000;
 
         // ---- 2. Speed-accuracy frontier -----------------------------------
         // Example 4.2 (CCM, damped, 20 s) and Example 4.1 (m_t = 0.015 kg, 1 s).
@@ -140,6 +151,10 @@ int main(int argc, char** argv) {
             const std::string g = "frontier_ex" + std::to_string(ex);
             HubBeamRun ref = base(refN);
             ref.accuracy = refAccuracy;
+            if (refModes > 0) {
+                ref.options.modal.enabled = true;
+                ref.options.modal.numModes = refModes;
+            }
             jobs.push_back({"reference_ex" + std::to_string(ex), "ref", ref,
                             {{"model", "flexbeam"}, {"n", std::to_string(refN)}}});
             auto add = [&](const std::string& key, HubBeamRun r,
@@ -149,7 +164,9 @@ int main(int argc, char** argv) {
                 tags["accuracy"] = num(r.accuracy);
                 jobs.push_back({g, key, r, tags});
             };
-            for (int n : full ? std::vector<int>{2, 4, 8, 16, 32} : std::vector<int>{2, 4, 8}) {
+            // FE meshes: n = 8 (66 000 steps for Example 4.1, more for 4.2) in
+            // the full set.
+            for (int n : full ? std::vector<int>{2, 4, 8, 16, 32} : std::vector<int>{2, 4}) {
                 HubBeamRun r = base(n);
                 r.accuracy = 1e-6;
                 add("n" + std::to_string(n), r, {{"model", "flexbeam"}, {"n", std::to_string(n)}});
@@ -160,10 +177,12 @@ int main(int argc, char** argv) {
                 r.accuracy = acc;
                 add("n4_acc" + num(acc), r, {{"model", "flexbeam"}, {"n", "4"}});
             }
+            // Other integrators on the n = 4 beam (the quick set: Example 4.2 only).
             for (const char* integ :
                  full ? std::vector<const char*>{"RungeKutta3", "RungeKuttaFeldberg", "CPodes",
                                                  "SemiExplicitEuler2", "Verlet"}
-                      : std::vector<const char*>{"RungeKutta3", "RungeKuttaFeldberg", "CPodes"}) {
+                 : ex == 2 ? std::vector<const char*>{"RungeKutta3", "RungeKuttaFeldberg", "CPodes"}
+                           : std::vector<const char*>{}) {
                 HubBeamRun r = base(4);
                 r.accuracy = 1e-5;
                 r.integrator = integ;
@@ -231,14 +250,15 @@ int main(int argc, char** argv) {
         // ---- 2b. Before the recorder: the flexbeam rows of the frontier
         // again, their histories taken by stepping to every sample (a step
         // ends at each one), for the before/after table. Same inputs
-        // otherwise. The quick set repeats the modal rows and n = 2, 4 (an FE
-        // beam's steps are shorter than the samples: its cost hardly changes);
-        // the full set every flexbeam row.
+        // otherwise. The quick set repeats the modal rows with k <= 3, whose
+        // own steps are longer than the samples (an FE beam's are shorter: its
+        // cost hardly changes); the full set every flexbeam row.
         {
             std::vector<Job> before;
             for (const Job& j : jobs)
                 if (j.group.rfind("frontier_ex", 0) == 0 && j.tags.at("model") == "flexbeam" &&
-                    (full || j.key.rfind("modal", 0) == 0 || j.key == "n2" || j.key == "n4")) {
+                    (full || (j.key.rfind("modal_k", 0) == 0 && j.key != "modal_k5" &&
+                              j.key != "modal_k8"))) {
                     Job b = j;
                     b.group = "before_ex" + j.group.substr(11);
                     b.run.stepToEverySample = true;
@@ -274,6 +294,8 @@ int main(int argc, char** argv) {
                 r.section.axialStiffness = ratio * r.section.bendingStiffness;
                 r.integrator = integ;
                 r.accuracy = 1e-6;
+                // The quick set's budget: RKM needs 46 000 steps at 1e8.
+                if (!full) r.maxSteps = 50000;
                 jobs.push_back({"stiff", num(ratio) + "_" + integ, r,
                                 {{"EA_over_EI", num(ratio)}, {"integrator", integ}}});
             }
@@ -363,6 +385,14 @@ int main(int argc, char** argv) {
                     {"n", std::to_string(m.n)}, {"k", std::to_string(m.modes)}, {"b2", "0.001"}};
                 HubBeamRun ref = slew(m.n, m.modes);
                 ref.accuracy = 1e-10;
+                // The FE n = 16 beam at RKM 1e-10 takes 170 000 steps (18-24
+                // s); CPodes at 1e-12 agrees with it to 1.2e-12 m RMS
+                // (measured once, 2026-12-18) in 3 000 steps: the quick set's
+                // reference for that model.
+                if (!full && m.n == 16 && m.modes == 0) {
+                    ref.integrator = "CPodes";
+                    ref.accuracy = 1e-12;
+                }
                 jobs.push_back({"reference_stiffdamp_" + name, "ref", ref, tags});
                 for (const char* integ : integrators)
                     for (double acc : accuracies) {
@@ -373,6 +403,9 @@ int main(int argc, char** argv) {
                         t["integrator"] = integ;
                         t["accuracy"] = num(acc);
                         t["model_name"] = name;
+                        // Quick: 20 000 steps (CPodes needs 400-1 200, RKM on
+                        // the n = 16 FE beam over 100 000).
+                        if (!full) r.maxSteps = 20000;
                         jobs.push_back({"stiffdamp", name + "_" + integ + "_" + num(acc), r, t});
                     }
             }
@@ -393,14 +426,19 @@ int main(int argc, char** argv) {
                 r.integrator = integ;
                 r.accuracy = acc;
                 r.dtOut = 1.0;
+                // Quick: 80 000 steps (RKM takes about 15 000 for 100
+                // periods, Verlet 68 000).
+                if (!full) r.maxSteps = 80000;
                 jobs.push_back({"drift", std::string(integ) + "_" + num(acc), r,
                                 {{"integrator", integ}, {"accuracy", num(acc)},
                                  {"periods", std::to_string(periods)}}});
             }
 
         for (Job& j : jobs)
-            if (j.group.rfind("reference_", 0) != 0 && j.key.rfind("rfe_", 0) != 0)
+            if (j.group.rfind("reference_", 0) != 0 && j.key.rfind("rfe_", 0) != 0) {
                 j.run.maxWallSeconds = std::min(j.run.maxWallSeconds, budget);
+                if (j.run.maxSteps == 0) j.run.maxSteps = stepBudget;
+            }
         // Longest first (the references), so that the workers finish together.
         std::stable_partition(jobs.begin(), jobs.end(), [](const Job& j) {
             return j.group.rfind("reference_", 0) == 0;
@@ -580,7 +618,7 @@ int main(int argc, char** argv) {
             if (jobs[j].group.rfind("reference_", 0) == 0) refs[jobs[j].group] = &results[j];
         std::ofstream js(out / "performance_runs.json");
         js << "{\"reference\": {\"n\": " << refN << ", \"accuracy\": " << num(refAccuracy)
-           << ", \"integrator\": \"RungeKuttaMerson\"}, \"omega1_rad_s\": " << num(w1)
+           << ", \"modes\": " << refModes << ", \"integrator\": \"RungeKuttaMerson\"}, \"omega1_rad_s\": " << num(w1)
            << ", \"histories\": {\"case\": \"example4.2, 20 s, 2000 samples, each alone after the pool, medians of 7 alternating runs\", \"best_1pct_variant\": " << quoted(best1) << ", \"runs\": [";
         for (std::size_t i = 0; i < histories.size(); ++i)
             js << (i ? ", " : "") << "{\"what\": " << quoted(histories[i].what)

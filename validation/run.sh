@@ -18,15 +18,19 @@
 #      job array)                                          -> performance.md, performance.json
 # all in build/validation/ (figures/, data/ beside), and prints summaries.
 # Usage: ./validation/run.sh [--full] [--paper-only]
-#   (default)     the quick set: every step with fewer meshes, variants and
-#                 periods; about 4 minutes on 2 cores once the reference runs
-#                 are cached in build/validation/cache (keyed by their inputs
-#                 and the build), about 6 the first time
+#   (default)     the quick set: every step and every check at quick-set
+#                 resolution (fewer meshes, variants and periods, reduced
+#                 models where they reproduce the FE figures to the printed
+#                 digits); under 5 minutes on 2 cores the first time, less
+#                 once the references are cached in build/validation/cache
+#                 (keyed by their inputs and the build)
 #   --full        everything: n = 8 and 32 meshes, the n = 64 reference, all
 #                 integrators, 1000-period runs (about an hour)
 #   --paper-only  skips the performance study
-# Exit status: non-zero if a CCM number is outside its stated tolerance or a
-# program fails.
+# Exit status: non-zero if a program fails, a check of the physics does not
+# hold (a CCM number outside its stated tolerance) or a deterministic figure
+# quoted in the README or the design notes no longer matches its run. Wall
+# times (machine-dependent) are printed beside the quoted ones, never failed.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 full=()
@@ -56,7 +60,7 @@ set_name=quick
 [ "${#full[@]}" -gt 0 ] && set_name=full
 timing="$out/step_seconds_$set_name.txt"
 if [ "$set_name" = quick ]; then
-    estimate=(100 50 25 15 220) # a first run (nothing cached yet)
+    estimate=(50 60 30 30 120) # a first run (nothing cached yet), 2 cores
 else
     estimate=(600 300 120 200 2400) # rough: the full set was not timed end to end
 fi

@@ -245,8 +245,9 @@ RunResult simulate(const std::string& key, const HubBeamRun& r) {
     const int firstExtra = rec.getNumChannels();
     if (r.channels && beam) r.channels(rec, *beam, hub);
     rec.setStopCondition([&](const SimTK::State&) {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() >
-               r.maxWallSeconds;
+        return (r.maxSteps > 0 && integ->getNumStepsTaken() >= r.maxSteps) ||
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() >
+                   r.maxWallSeconds;
     });
 
     auto collect = [&]() {
@@ -261,9 +262,13 @@ RunResult simulate(const std::string& key, const HubBeamRun& r) {
         out.failed = true;
         const double wall =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-        out.message = "gave up after " + std::to_string(int(wall)) + " s wall at t = " +
-                      std::to_string(integ->getTime()) + " s of " + std::to_string(r.duration) +
-                      " s (" + std::to_string(integ->getNumStepsTaken()) + " steps)";
+        const bool budget = r.maxSteps > 0 && integ->getNumStepsTaken() >= r.maxSteps;
+        out.message = (budget ? "gave up at its budget of " + std::to_string(r.maxSteps) +
+                                    " steps"
+                              : "gave up after " + std::to_string(int(wall)) + " s wall") +
+                      " at t = " + std::to_string(integ->getTime()) + " s of " +
+                      std::to_string(r.duration) + " s (" +
+                      std::to_string(integ->getNumStepsTaken()) + " steps)";
     };
     try {
         integ->initialize(s);
@@ -285,7 +290,8 @@ RunResult simulate(const std::string& key, const HubBeamRun& r) {
                 SimTK::Integrator::SuccessfulStepStatus status;
                 bool over = false;
                 while ((status = ts.stepTo(k * r.dtOut)) == SimTK::Integrator::ReachedStepLimit)
-                    if ((over = std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                    if ((over = (r.maxSteps > 0 && integ->getNumStepsTaken() >= r.maxSteps) ||
+                                std::chrono::duration<double>(std::chrono::steady_clock::now() -
                                                               wall0).count() > r.maxWallSeconds))
                         break;
                 if (over) {
@@ -333,7 +339,7 @@ namespace {
 static_assert(sizeof(BeamSection) == 88, "describe(): BeamSection changed");
 static_assert(sizeof(BeamOptions) == 256, "describe(): BeamOptions changed");
 static_assert(sizeof(TorquePiece) == 32, "describe(): TorquePiece changed");
-static_assert(sizeof(HubBeamRun) == 520, "describe(): HubBeamRun changed");
+static_assert(sizeof(HubBeamRun) == 528, "describe(): HubBeamRun changed");
 
 void put(std::ostream& os, const BeamSection& c) {
     os << "section " << c.massPerLength << " " << c.axialStiffness << " " << c.bendingStiffness
@@ -373,7 +379,7 @@ std::string describe(const HubBeamRun& r) {
     os << " ] " << r.duration << " " << r.dtOut << " " << r.accuracy << " " << r.integrator << " "
        << r.chainSegments << " " << r.rfeChain << " " << r.prescribedRate << " "
        << r.recordEnergy << " " << r.stepToEverySample << " " << r.maxWallSeconds << " "
-       << bool(r.channels);
+       << r.maxSteps << " " << bool(r.channels);
     return os.str();
 }
 

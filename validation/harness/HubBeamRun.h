@@ -67,8 +67,12 @@ struct HubBeamRun {
     a step ends at each sample): the route before the recorder, kept for the
     before/after measurement. */
     bool stepToEverySample = false;
-    /** Give up (reported as a failure) after this much wall time, s. */
+    /** Give up (reported as a failure) after this much wall time, s: a
+    safety net whose outcome depends on the machine. */
     double maxWallSeconds = std::numeric_limits<double>::infinity();
+    /** Give up (reported as a failure) after this many integrator steps (0:
+    no limit): a budget whose outcome is the same on every machine. */
+    long maxSteps = 0;
     /** Further channels (flexbeam beam only), recorded into Series::extra.
     A run with channels is not cached (a function has no key). */
     std::function<void(HistoryRecorder&, const Beam&, const SimTK::MobilizedBody& hub)> channels;
