@@ -70,6 +70,18 @@ add_test(NAME Docs.QuotedFigureCheckCatchesDrift
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_numbers_selftest.sh
                  ${CMAKE_SOURCE_DIR}/validation/check_numbers.py)
 
+# The README keeps documenting every public feature: every public type and
+# option field is named in it, every reference to a README section points to
+# a heading that exists (tests/docs/check_readme.py), and the guard can fail.
+add_test(NAME Docs.ReadmeNamesEveryPublicFeatureAndEveryReferencedSectionExists
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_readme.py
+                 ${CMAKE_SOURCE_DIR}/README.md ${CMAKE_SOURCE_DIR}/source
+                 ${CMAKE_SOURCE_DIR}/examples ${CMAKE_SOURCE_DIR}/validation
+                 ${CMAKE_SOURCE_DIR}/tests)
+add_test(NAME Docs.ReadmeGuardFailsWithoutASection
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_readme_selftest.sh
+                 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_readme.py ${CMAKE_SOURCE_DIR})
+
 # Every public declaration has a Doxygen comment: the docs target runs with
 # WARN_IF_UNDOCUMENTED and its warning log must stay empty.
 if(TARGET docs)
