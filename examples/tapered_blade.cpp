@@ -18,7 +18,7 @@
 //    25 rad/s (the linearized equations at the held rate, solved directly).
 //
 // Usage: tapered_blade [--visualize] [--table FILE] [--csv FILE]
-#include "flexbeam/SimbodyEigen.h"
+#include "flexbeam/simbody/SimbodyEigen.h"
 #include "flexbeam/flexbeam.h"
 
 #include <Eigen/Dense>

@@ -1,19 +1,32 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# flexbeam_test(NAME [LIBRARY]): a GoogleTest suite linked against LIBRARY
+# (default flexbeam::flexbeam, everything).
 function(flexbeam_test name)
+    set(lib flexbeam::flexbeam)
+    if(ARGC GREATER 1)
+        set(lib ${ARGV1})
+    endif()
     add_executable(${name} ${name}.cpp)
-    target_link_libraries(${name} PRIVATE flexbeam::flexbeam GTest::gtest_main)
+    target_link_libraries(${name} PRIVATE ${lib} GTest::gtest_main)
     target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(${name} PRIVATE FLEXBEAM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 900)
 endfunction()
 
-flexbeam_test(test_band_matrix)
-flexbeam_test(test_element_integrals)
-flexbeam_test(test_statics_modes)
-flexbeam_test(test_rotating_beam)
-flexbeam_test(test_lagrange_consistency)
+# The beam model's own tests build against flexbeam_model alone: no Simbody
+# on their include path or link line (ModelSupport.h, reference/).
+flexbeam_test(test_band_matrix flexbeam::model)
+flexbeam_test(test_element_integrals flexbeam::model)
+flexbeam_test(test_statics_modes flexbeam::model)
+flexbeam_test(test_rotating_beam flexbeam::model)
+flexbeam_test(test_lagrange_consistency flexbeam::model)
+flexbeam_test(test_attached_body flexbeam::model)
+flexbeam_test(test_beam3d flexbeam::model)
+flexbeam_test(test_section_loads flexbeam::model)
+
+# The Simbody layer and the tools around runs.
 flexbeam_test(test_conservation)
 flexbeam_test(test_damping)
 flexbeam_test(test_paper_equations)
@@ -22,11 +35,8 @@ flexbeam_test(test_bad_input)
 flexbeam_test(test_divergence)
 flexbeam_test(test_decorations)
 flexbeam_test(test_modal)
-flexbeam_test(test_attached_body)
 flexbeam_test(test_carried_bodies)
-flexbeam_test(test_beam3d)
 flexbeam_test(test_beam3d_simbody)
-flexbeam_test(test_section_loads)
 flexbeam_test(test_section_loads_simbody)
 flexbeam_test(test_threads)
 flexbeam_test(test_floating_frames)
@@ -63,6 +73,15 @@ if(FLEXBEAM_BUILD_EXAMPLES)
     set_tests_properties(Visualizer.DrawsTheBeamsOfAnExampleUnderXvfb PROPERTIES
                          SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()
+
+# The layers' include rule (source/check_layers.sh, also run at configure
+# time) holds, and the check can fail: a deliberate Simbody include in a copy
+# of the model layer is caught.
+add_test(NAME Layers.ModelLayerIncludesNoSimbodyAndNoLayerAbove
+         COMMAND sh ${CMAKE_SOURCE_DIR}/source/check_layers.sh ${CMAKE_SOURCE_DIR}/source)
+add_test(NAME Layers.CheckCatchesADeliberateInclude
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers_selftest.sh
+                 ${CMAKE_SOURCE_DIR}/source)
 
 # The check of the figures the README quotes from the generated results
 # (validation/check_numbers.py, run by validation/run.sh) can fail.

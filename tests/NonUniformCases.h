@@ -5,7 +5,7 @@
 // and the yardstick of the discretization error, the uniform beam on the
 // same mesh.
 
-#include "TestSupport.h"
+#include "ModelSupport.h"
 #include "reference/NonUniformCantilever.h"
 #include "reference/RotatingCantilever.h"
 

@@ -10,7 +10,7 @@
 //    port responses are reciprocal (R_j = P_j^T, C symmetric).
 // The Lagrange consistency of every term of a general body (offset mass
 // centre, full inertia) is in test_lagrange_consistency.cpp.
-#include "TestSupport.h"
+#include "ModelSupport.h"
 
 #include <gtest/gtest.h>
 

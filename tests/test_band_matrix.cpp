@@ -1,5 +1,5 @@
 // BandMatrix and BandCholesky against dense Eigen.
-#include "flexbeam/BandMatrix.h"
+#include "flexbeam/model/BandMatrix.h"
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>

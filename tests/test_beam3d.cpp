@@ -16,7 +16,7 @@
 //  - a 3-D beam loaded in its plane reproduces the planar beam and its
 //    out-of-plane DOFs stay zero;
 //  - bad input for every new parameter.
-#include "TestSupport.h"
+#include "ModelSupport.h"
 #include "reference/ClosedForms.h"
 #include "reference/RotatingCantilever.h"
 

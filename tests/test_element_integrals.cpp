@@ -1,7 +1,7 @@
 // Ladder step 1: element integrals against closed forms, symmetry, and the
 // banded geometric matrices D0, D1 against the dense S-integral form of the
 // paper, eqs (15) and (22), computed here independently of the production code.
-#include "TestSupport.h"
+#include "ModelSupport.h"
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>

@@ -10,6 +10,7 @@
 //  - section loads: N(x) of a spinning tapered beam against the centrifugal
 //    integral, M(x) under a tip load by both methods.
 #include "NonUniformCases.h"
+#include "TestSupport.h"
 
 #include <Eigen/Dense>
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // Dynamic stiffening: the CCM's geometric stiffness against the classical
 // rotating-cantilever frequencies, and the TLM's loss of stiffness at the
 // critical spin rate (the paper's explanation in section 4.2).
-#include "TestSupport.h"
+#include "ModelSupport.h"
 #include "reference/ClosedForms.h"
 
 #include <Eigen/Dense>

@@ -1,5 +1,5 @@
 // Ladder step 2: statics and modes of the clamped-free beam.
-#include "TestSupport.h"
+#include "ModelSupport.h"
 #include "reference/ClosedForms.h"
 
 #include <cmath>

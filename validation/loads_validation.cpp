@@ -11,7 +11,7 @@
 
 #include "PaperExamples.h"
 
-#include "flexbeam/SimbodyEigen.h"
+#include "flexbeam/simbody/SimbodyEigen.h"
 
 #include <chrono>
 #include <cstdio>

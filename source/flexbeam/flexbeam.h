@@ -2,13 +2,13 @@
 #define FLEXBEAM_FLEXBEAM_H
 /** @file
 Umbrella header: the whole public API of flexbeam. */
-#include "flexbeam/Beam.h"
-#include "flexbeam/BeamMeasure.h"
-#include "flexbeam/BeamModel.h"
-#include "flexbeam/BeamSubsystem.h"
-#include "flexbeam/HistoryRecorder.h"
-#include "flexbeam/Integrators.h"
-#include "flexbeam/SectionProfile.h"
-#include "flexbeam/Sweep.h"
-#include "flexbeam/Visualization.h"
+#include "flexbeam/simbody/Beam.h"
+#include "flexbeam/simbody/BeamMeasure.h"
+#include "flexbeam/model/BeamModel.h"
+#include "flexbeam/simbody/BeamSubsystem.h"
+#include "flexbeam/runs/HistoryRecorder.h"
+#include "flexbeam/runs/Integrators.h"
+#include "flexbeam/model/SectionProfile.h"
+#include "flexbeam/runs/Sweep.h"
+#include "flexbeam/runs/Visualization.h"
 #endif

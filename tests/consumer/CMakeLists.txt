@@ -7,3 +7,6 @@ set(CMAKE_CXX_STANDARD 17)
 find_package(flexbeam REQUIRED)
 add_executable(consumer consumer.cpp)
 target_link_libraries(consumer PRIVATE flexbeam::flexbeam)
+# The beam model layer on its own: Eigen only.
+add_executable(model_consumer model_consumer.cpp)
+target_link_libraries(model_consumer PRIVATE flexbeam::model)

@@ -11,3 +11,4 @@ cmake -S "$src" -B "$work/build" -DCMAKE_BUILD_TYPE=Release \
       -DCMAKE_PREFIX_PATH="$work/prefix" > /dev/null
 cmake --build "$work/build" > /dev/null
 "$work/build/consumer"
+"$work/build/model_consumer"

@@ -3,7 +3,7 @@
 // Running many simulations: the validation programs' command line and
 // progress notes.
 
-#include "flexbeam/Sweep.h"
+#include "flexbeam/runs/Sweep.h"
 
 #include <string>
 

@@ -1,0 +1,280 @@
+#ifndef FLEXBEAM_DETAIL_BEAM_SUBSYSTEM_GUTS_H
+#define FLEXBEAM_DETAIL_BEAM_SUBSYSTEM_GUTS_H
+// Implementation of BeamSubsystem; not part of the public API.
+//
+// Files: BeamSubsystem.cpp (handle, state views, energies, topology),
+// Coupling.cpp (the exact coupled solve at Dynamics and Acceleration stage),
+// CarriedBodies.cpp (carry(), attachment kinematics and errors, assembly).
+
+#include "flexbeam/model/BeamModel.h"
+#include "flexbeam/simbody/BeamSubsystem.h"
+
+#include <Simbody.h>
+#include <memory>
+#include <utility>
+#include <vector>
+
+namespace flexbeam {
+
+class BeamSubsystem::Guts : public SimTK::ForceSubsystem::Guts {
+public:
+    /** A Simbody body riding on a beam's section frame (Beam::carry()). */
+    struct CarriedRecord {
+        SimTK::MobilizedBodyIndex body;
+        double station = 0;    ///< s, m
+        SimTK::Transform X_SB; ///< the body frame B in the section frame S
+        double stabilizationRate =
+            0; ///< omega_c of the attachment's drift control, rad/s
+        SimTK::MassProperties massProperties; ///< B's, as given to the beam model
+        /** Planar mobilizer on the hub: the attachment acts in the beam's
+        plane only (omega_z, v_x, v_y); otherwise in all six directions. */
+        bool planar = false;
+    };
+    struct BeamRecord {
+        /** The Simbody body the beam (or, for a child beam, the root of its
+        chain of beams) is clamped to. */
+        SimTK::MobilizedBodyIndex hub;
+        /** F in the hub frame; for a child beam, the chain root's. */
+        SimTK::Transform X_BF;
+        /** A beam clamped to another beam's section (Beam's child
+        constructor): the parent beam's index (always lower than this
+        one's, so beams form a forest), the station on the parent and the
+        child's root frame F in the parent's section frame S (a rotation;
+        F's origin is S's). -1: clamped to the hub body. */
+        int parent = -1;
+        int childIndex = -1; ///< position in the parent's children
+        double parentStation = 0;
+        SimTK::Rotation R_SF;
+        /** Every frame from the hub down to this beam's F turns about the
+        root's z_F only and every beam above it is planar: a Planar carried
+        body may then ride on this beam. */
+        bool planarChain = true;
+        /** Beams clamped to this one, in the order of their ports, which
+        follow the carried bodies' in the model's port order. */
+        std::vector<int> children;
+        /** A Beam split into floating frames (BeamOptions::floatingFrames):
+        on its first piece, the beam indices of all pieces in order and the
+        arc length where each starts; empty otherwise. */
+        std::vector<int> pieces;
+        std::vector<double> pieceStart;
+        SectionProfile section; ///< this beam's (a piece's part, if split)
+        BeamOptions options;
+        std::shared_ptr<const BeamModel> model;
+        std::vector<CarriedRecord> carried; ///< in the model's port order
+        /** Models superseded by carry(), kept so that references handed out
+        by Beam::getModel() stay valid. */
+        std::vector<std::shared_ptr<const BeamModel>> superseded;
+    };
+    /** Kinematics of beam b's root frame F (Stage::Velocity). */
+    struct RootKinematics {
+        SimTK::Rotation R_GF;
+        SimTK::Vec3 p_BF_G; ///< hub origin to F's origin, in Ground (the chain root's hub)
+        SimTK::Vec3 w_G;    ///< F's angular velocity (the hub's for a root beam), in Ground
+        FrameMotion V;      ///< (omega, v) of F, in F
+    };
+    /** Per-beam results of the Dynamics stage, reused at Acceleration. */
+    struct BeamCache {
+        BeamDynamics dynamics;
+        Matrix6d Phi; // A_F = Phi * A_B + kappa (F frame <- hub body, Ground)
+        Vector6d kappa;
+        std::vector<Vector6d> portWrench; // W_j on the beam at its ports (F axes, at S_j)
+        /** A child beam: R_FP, its F's axes from its parent's F axes (the
+        parent's section rotation at the station, then R_SF). */
+        Eigen::Matrix3d R_FP = Eigen::Matrix3d::Identity();
+        /** Row block of the coupled solve: A_F = G y + h (y the unknowns). */
+        Eigen::MatrixXd G;
+        Vector6d h;
+        /** A child beam: the largest eigenvalue of the inertia its massless
+        root frame was given to keep the junction solvable (0 when the
+        child's second-order articulated inertia is positive
+        semi-definite), kg or kg m^2. */
+        double junctionInertia = 0;
+    };
+    /** Matrices of the coupled solve, kept between realizations so that a
+    right-hand side does not allocate them again. Scratch of the Dynamics
+    stage only (nothing in it is read at Acceleration or by an output): a
+    copied State gets an empty one, so that copying a State (Simbody's
+    interpolated reports, snapshots) does not copy it. */
+    struct Workspace {
+        Workspace() = default;
+        Workspace(const Workspace&) {}
+        Workspace& operator=(const Workspace&) { return *this; }
+        std::vector<std::vector<int>> lambdaAt;
+        std::vector<RootKinematics> kinematics;
+        Eigen::Matrix<double, 6, Eigen::Dynamic> Q;
+        Eigen::VectorXd Fc, gatt, A0, rhs, y, F;
+        Eigen::MatrixXd L, Gatt, PhiSys, Je, MinvJt, Me, S, work;
+        SimTK::Vector udot;
+        SimTK::Vector_<SimTK::SpatialVec> A_GB;
+        SimTK::Matrix_<SimTK::SpatialVec> Jsys;
+        SimTK::Matrix Minv;
+    };
+    struct DynamicsCache {
+        std::vector<BeamCache> beams;
+        Workspace work;
+    };
+
+    Guts();
+    Guts* cloneImpl() const override {
+        Guts* copy = new Guts(*this);
+        copy->matter_ = nullptr; // belongs to the copy's system, found at its topology
+        return copy;
+    }
+
+    int addBeam(BeamRecord record);
+    /** Beam's child constructor: validates and adds beam @p record clamped
+    to beam @p parent's section at @p station (its port is appended to the
+    parent's model). Returns the new beam's index. */
+    int addChildBeam(int parent, double station, const SimTK::Rotation& R_SF,
+                     BeamRecord record);
+    /** Beam::Beam with BeamOptions::floatingFrames > 1: the pieces, each
+    clamped to the previous one's tip. Returns the first piece's index. */
+    int addSplitBeam(BeamRecord record);
+    /** Model port index of child beam @p c of beam @p b. */
+    int childPort(int b, int c) const {
+        return int(beams_[b].carried.size()) + c;
+    }
+    /** The port of child beam @p b in its parent's model. */
+    int portInParent(int b) const {
+        return childPort(beams_[b].parent, beams_[b].childIndex);
+    }
+    /** The pieces of the Beam whose first piece is @p b ({b} if unsplit). */
+    std::vector<int> piecesOf(int b) const {
+        return beams_[b].pieces.empty() ? std::vector<int>{b} : beams_[b].pieces;
+    }
+    /** The piece of Beam @p b holding arc length @p x of the whole beam
+    (the earlier piece at a boundary) and the local station. */
+    std::pair<int, double> locate(int b, double x) const;
+    const BeamRecord& beam(int i) const { return beams_.at(i); }
+    int numBeams() const { return int(beams_.size()); }
+    /** Beam::carry(): validates, rebuilds beam @p b's model with the body's
+    inertia, returns the carried-body index within the beam. */
+    int carry(int b, const SimTK::MobilizedBody& body, double station,
+              const SimTK::Transform& X_SB, double stabilizationRate);
+
+    void setGravity(const SimTK::Vec3& g) {
+        gravity_ = g;
+        invalidateSubsystemTopologyCache();
+    }
+    const SimTK::Vec3& gravity() const { return gravity_; }
+    void setShowDeformedShape(bool b) { drawing_.showDeformedShape = b; }
+    void setDrawing(const BeamDrawing& d) { drawing_ = d; }
+    const BeamDrawing& drawing() const { return drawing_; }
+    /** True if the matter subsystem has an enabled constraint in @p s. */
+    bool hasEnabledConstraints(const SimTK::State& s) const;
+    /** calcAcceleration() calls per Dynamics realization: 1, or 1 + 6 per
+    touched body (hubs and carried bodies) when constraints are enabled. */
+    int forwardDynamicsCalls(const SimTK::State& s) const {
+        return hasEnabledConstraints(s) ? 1 + 6 * int(touched_.size()) : 1;
+    }
+
+    /** Start of beam b's block (x, xd) in this subsystem's z. */
+    int zOffset(int b) const { return zOffset_[b]; }
+    // Per-beam state views.
+    Eigen::VectorXd q(const SimTK::State& s, int b) const;
+    Eigen::VectorXd qd(const SimTK::State& s, int b) const;
+    void setQ(SimTK::State& s, int b, const Eigen::VectorXd& q, bool rates) const;
+    RootKinematics rootKinematics(const SimTK::State& s, int b) const;
+    /** A child beam's root kinematics from its parent's (@p parent) and the
+    parent's coordinates. */
+    RootKinematics childKinematics(int b, const RootKinematics& parent,
+                                   const Eigen::VectorXd& qp, const Eigen::VectorXd& qdp) const;
+    /** Beam b's effective root acceleration A_F = (alpha, a - g) in F
+    (Stage::Acceleration), from the hub's Simbody acceleration, or for a
+    child beam from its parent's and the solved port wrenches. */
+    Vector6d rootAcceleration(const SimTK::State& s, int b) const;
+    FrameMotion frameMotion(const SimTK::State& s, int b) const {
+        return rootKinematics(s, b).V;
+    }
+    SimTK::Transform X_GF(const SimTK::State& s, int b) const;
+    double gravityPotential(const SimTK::State& s, int b) const;
+    SimTK::SpatialVec momentumInGround(const SimTK::State& s, int b) const;
+
+    /** What beam b's load outputs need (Stage::Acceleration, else throws
+    std::logic_error naming @p caller): its generalized coordinates, rates and
+    accelerations, the root motion V and effective acceleration A (in F), the
+    port wrenches, Phi (A_F = Phi A_B + kappa: F's wrenches map to the hub's
+    origin in Ground by Phi^T) and the beam's dynamics of this state. */
+    struct LoadState {
+        Eigen::VectorXd x, xd, xdd;
+        FrameMotion V;
+        Vector6d A;
+        std::vector<Vector6d> ports;
+        Matrix6d Phi;
+        const BeamDynamics* dynamics = nullptr;
+    };
+    LoadState loadState(const SimTK::State& s, int b, const char* caller) const;
+
+    /** How carried body j of beam b sits on its section (Stage::Velocity):
+    the map from the body's Simbody acceleration to the acceleration of its
+    S point in F's axes, A_S = Psi A_GB + kappa, and the attachment's pose
+    and velocity errors (F's axes, at S). */
+    struct Attachment {
+        Matrix6d Psi;
+        Vector6d kappa;
+        Vector6d poseError;            ///< (rotation vector, rad; position, m)
+        Vector6d velocityError;        ///< (angular, rad/s; linear, m/s)
+        SimTK::Transform X_GB_target;  ///< where the body should be
+        SimTK::SpatialVec V_GB_target; ///< and how it should move (at its origin)
+    };
+    Attachment attachment(const SimTK::State& s, int b, int j) const;
+    /** The same with beam b's root kinematics and coordinates at hand. */
+    Attachment attachment(const SimTK::State& s, int b, int j, const RootKinematics& k,
+                          const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const;
+    /** The carried bodies' kinetic energy and momentum as Simbody's matter
+    subsystem counts them (exact rigid-body values), which the beams replace
+    by their second-order ones. */
+    double carriedKineticEnergy(const SimTK::State& s) const;
+    SimTK::SpatialVec carriedMomentum(const SimTK::State& s) const;
+    /** Potential energy of the gravity the beams cancel on carried bodies
+    (the beam model applies it to them instead), J. */
+    double carriedGravityPotential(const SimTK::State& s) const;
+    /** BeamSubsystem::assembleCarriedBodies(). */
+    void assembleCarriedBodies(SimTK::State& s) const;
+
+    SimTK::Real calcPotentialEnergy(const SimTK::State& state) const override;
+
+    /** Margin to divergence: min over beams of (limit - max nodal |w2|), m. */
+    double divergenceMargin(const SimTK::State& s) const;
+    /** Records why the simulation was stopped (see BeamSubsystem). */
+    void recordDivergence(const std::string& why) const { divergence_ = why; }
+    const std::string& divergence() const { return divergence_; }
+    /** The first beam whose state diverged, with the reason ("" if none). */
+    std::string describeDivergence(const SimTK::State& s) const;
+
+protected:
+    int realizeSubsystemTopologyImpl(SimTK::State& s) const override;
+    int realizeSubsystemInstanceImpl(const SimTK::State& s) const override;
+    int realizeSubsystemDynamicsImpl(const SimTK::State& s) const override;
+    int realizeSubsystemAccelerationImpl(const SimTK::State& s) const override;
+    int calcDecorativeGeometryAndAppendImpl(
+        const SimTK::State& s, SimTK::Stage stage,
+        SimTK::Array_<SimTK::DecorativeGeometry>& geometry) const override;
+
+private:
+    std::vector<BeamRecord> beams_;
+    SimTK::Vec3 gravity_{0, 0, 0};
+    BeamDrawing drawing_;
+    // Topology cache.
+    mutable std::vector<int> zOffset_; // start of each beam's z block in this subsystem
+    /** Bodies the beams apply forces to: hubs and carried bodies, each once. */
+    mutable std::vector<SimTK::MobilizedBodyIndex> touched_;
+    mutable std::vector<int> hubSlot_;                  // beam -> index into touched_
+    mutable std::vector<std::vector<int>> carriedSlot_; // beam, carried -> touched_
+    mutable SimTK::CacheEntryIndex dynamicsCache_;
+    // Diagnostic, not state: why the last simulation was stopped.
+    mutable std::string divergence_;
+
+    // The matter subsystem, found once per topology (the lookup downcasts).
+    mutable const SimTK::SimbodyMatterSubsystem* matter_ = nullptr;
+    const SimTK::SimbodyMatterSubsystem& matter() const {
+        return matter_ ? *matter_ : getMultibodySystem().getMatterSubsystem();
+    }
+    int touchedSlot(SimTK::MobilizedBodyIndex body) const;
+    /** Rebuilds beam @p b's model with its carried bodies' inertia and its
+    children's massless ports. */
+    void rebuildModel(int b);
+};
+
+} // namespace flexbeam
+#endif
