@@ -14,6 +14,9 @@ option(FLEXBEAM_BUILD_EXAMPLES "Build the examples" ON)
 
 find_package(Simbody REQUIRED CONFIG)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# JSON files (sweep results and shards, the validation's outputs): nlohmann-json,
+# header-only (Debian package nlohmann-json3-dev).
+find_package(nlohmann_json 3.11 REQUIRED)
 
 if(FLEXBEAM_BUILD_TESTS)
     enable_testing()

@@ -8,8 +8,10 @@ set -euo pipefail
 # munge: the test that runs a sweep as a job array on a single-node Slurm
 # cluster started on this machine (tests/slurm/), and the validation's
 # measurement of the scheduler's cost per job.
+# nlohmann-json3-dev: the JSON files (sweep results, shards, validation outputs).
 packages=(cmake make g++ libsimbody-dev libeigen3-dev libgtest-dev libbenchmark-dev
-          python3 python3-numpy python3-matplotlib xvfb x11-apps doxygen slurm-wlm munge)
+          nlohmann-json3-dev python3 python3-numpy python3-matplotlib xvfb x11-apps doxygen
+          slurm-wlm munge)
 missing=()
 for p in "${packages[@]}"; do
     if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then

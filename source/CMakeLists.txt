@@ -104,6 +104,9 @@ add_library(flexbeam_runs
 )
 add_library(flexbeam::runs ALIAS flexbeam_runs)
 target_link_libraries(flexbeam_runs PUBLIC flexbeam_simbody)
+# nlohmann-json is used in the .cpp files only and is header-only: linked at
+# build time, not exported to consumers.
+target_link_libraries(flexbeam_runs PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 flexbeam_layer_flags(flexbeam_runs)
 # Where Simbody's visualizer executable is (Debian installs it as
 # simbody-visualizer in /usr/lib/<triplet>/simbody/libexec, while Simbody built

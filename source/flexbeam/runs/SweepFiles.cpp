@@ -1,8 +1,10 @@
-// Sweep result files (Sweep.h): JSON written and read back exactly (numbers
-// to 17 significant digits), CSV, and the merge of shard files with its
-// refusals.
+// Sweep result files (Sweep.h): JSON through nlohmann-json, written and read
+// back exactly (every double round trips), CSV, and the merge of shard files
+// with its refusals.
 
 #include "flexbeam/runs/Sweep.h"
+
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -16,38 +18,6 @@
 namespace flexbeam {
 
 namespace {
-
-std::string quoted(const std::string& s) {
-    std::string o = "\"";
-    for (char c : s) {
-        switch (c) {
-        case '"': o += "\\\""; break;
-        case '\\': o += "\\\\"; break;
-        case '\n': o += "\\n"; break;
-        case '\t': o += "\\t"; break;
-        case '\r': o += "\\r"; break;
-        default:
-            if (static_cast<unsigned char>(c) < 0x20) {
-                char buf[8];
-                std::snprintf(buf, sizeof buf, "\\u%04x", c);
-                o += buf;
-            } else {
-                o += c;
-            }
-        }
-    }
-    return o + "\"";
-}
-
-std::string number(double v) {
-    if (std::isnan(v))
-        return "\"NaN\"";
-    if (std::isinf(v))
-        return v > 0 ? "\"Infinity\"" : "\"-Infinity\"";
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    return buf;
-}
 
 const char* statusName(SweepRecord::Status s) {
     switch (s) {
@@ -64,145 +34,52 @@ std::string hex(std::uint64_t v) {
     return buf;
 }
 
-// A minimal JSON value and parser: what writeJson() writes.
-struct Json {
-    enum class Type { Null, Bool, Number, String, Array, Object } type = Type::Null;
-    bool b = false;
-    double n = 0;
-    std::string s;
-    std::vector<Json> a;
-    std::vector<std::pair<std::string, Json>> o;
-    const Json& at(const std::string& key, const std::string& file) const {
-        for (const auto& [k, v] : o)
-            if (k == key)
-                return v;
-        throw std::runtime_error("flexbeam: sweep results " + file + ": no field '" + key + "'");
-    }
-};
+using Json = nlohmann::ordered_json;
 
-class Parser {
-public:
-    Parser(const std::string& text, const std::string& file) : t_(text), file_(file) {}
-    Json parse() {
-        Json v = value();
-        space();
-        if (p_ != t_.size())
-            fail("text after the document");
-        return v;
-    }
+// A number as writeJson() writes it: a JSON number (nlohmann writes the
+// shortest text that reads back as the same double, so every double round
+// trips exactly), or the strings "NaN", "Infinity", "-Infinity", which JSON
+// has no number for.
+Json number(double v) {
+    if (std::isnan(v))
+        return "NaN";
+    if (std::isinf(v))
+        return v > 0 ? "Infinity" : "-Infinity";
+    return v;
+}
 
-private:
-    const std::string& t_;
-    const std::string& file_;
-    std::size_t p_ = 0;
-    [[noreturn]] void fail(const std::string& what) const {
-        throw std::runtime_error("flexbeam: sweep results " + file_ + ": not a results file (" +
-                                 what + " at byte " + std::to_string(p_) + ")");
-    }
-    void space() {
-        while (p_ < t_.size() && std::isspace(static_cast<unsigned char>(t_[p_])))
-            ++p_;
-    }
-    bool eat(char c) {
-        space();
-        if (p_ < t_.size() && t_[p_] == c) {
-            ++p_;
-            return true;
-        }
-        return false;
-    }
-    void expect(char c) {
-        if (!eat(c))
-            fail(std::string("expected '") + c + "'");
-    }
-    std::string string() {
-        expect('"');
-        std::string out;
-        while (p_ < t_.size() && t_[p_] != '"') {
-            char c = t_[p_++];
-            if (c == '\\') {
-                if (p_ >= t_.size())
-                    fail("an unfinished escape");
-                const char e = t_[p_++];
-                switch (e) {
-                case 'n': c = '\n'; break;
-                case 't': c = '\t'; break;
-                case 'r': c = '\r'; break;
-                case 'u': {
-                    if (p_ + 4 > t_.size())
-                        fail("an unfinished \\u escape");
-                    c = char(std::stoi(t_.substr(p_, 4), nullptr, 16));
-                    p_ += 4;
-                    break;
-                }
-                default: c = e;
-                }
-            }
-            out += c;
-        }
-        expect('"');
-        return out;
-    }
-    Json value() {
-        space();
-        if (p_ >= t_.size())
-            fail("an unexpected end");
-        Json v;
-        const char c = t_[p_];
-        if (c == '{') {
-            v.type = Json::Type::Object;
-            ++p_;
-            if (eat('}'))
-                return v;
-            do {
-                space();
-                std::string k = string();
-                expect(':');
-                v.o.emplace_back(std::move(k), value());
-            } while (eat(','));
-            expect('}');
-        } else if (c == '[') {
-            v.type = Json::Type::Array;
-            ++p_;
-            if (eat(']'))
-                return v;
-            do
-                v.a.push_back(value());
-            while (eat(','));
-            expect(']');
-        } else if (c == '"') {
-            v.type = Json::Type::String;
-            v.s = string();
-        } else if (t_.compare(p_, 4, "true") == 0 || t_.compare(p_, 5, "false") == 0) {
-            v.type = Json::Type::Bool;
-            v.b = t_[p_] == 't';
-            p_ += v.b ? 4 : 5;
-        } else if (t_.compare(p_, 4, "null") == 0) {
-            p_ += 4;
-        } else {
-            v.type = Json::Type::Number;
-            char* end = nullptr;
-            v.n = std::strtod(t_.c_str() + p_, &end);
-            if (end == t_.c_str() + p_)
-                fail("a value that is not JSON");
-            p_ = std::size_t(end - t_.c_str());
-        }
-        return v;
-    }
-};
+[[noreturn]] void refuseFile(const std::string& file, const std::string& what) {
+    throw std::runtime_error("flexbeam: sweep results " + file + ": " + what);
+}
+
+const Json& field(const Json& object, const std::string& key, const std::string& file) {
+    if (!object.is_object())
+        refuseFile(file, "not a results file (expected an object holding '" + key + "')");
+    const auto it = object.find(key);
+    if (it == object.end())
+        refuseFile(file, "no field '" + key + "'");
+    return *it;
+}
+
+std::string text(const Json& v, const std::string& key, const std::string& file) {
+    if (!v.is_string())
+        refuseFile(file, "field '" + key + "' is not a string");
+    return v.get<std::string>();
+}
 
 double toNumber(const Json& v, const std::string& file) {
-    if (v.type == Json::Type::Number)
-        return v.n;
-    if (v.type == Json::Type::String) {
-        if (v.s == "NaN")
+    if (v.is_number())
+        return v.get<double>();
+    if (v.is_string()) {
+        const std::string& s = v.get_ref<const std::string&>();
+        if (s == "NaN")
             return std::numeric_limits<double>::quiet_NaN();
-        if (v.s == "Infinity")
+        if (s == "Infinity")
             return std::numeric_limits<double>::infinity();
-        if (v.s == "-Infinity")
+        if (s == "-Infinity")
             return -std::numeric_limits<double>::infinity();
     }
-    throw std::runtime_error("flexbeam: sweep results " + file + ": a value is not a number");
+    refuseFile(file, "a value is not a number");
 }
 
 std::uint64_t fromHex(const std::string& s, const std::string& file) {
@@ -213,8 +90,7 @@ std::uint64_t fromHex(const std::string& s, const std::string& file) {
             return v;
     } catch (const std::exception&) {
     }
-    throw std::runtime_error("flexbeam: sweep results " + file + ": digest '" + s +
-                             "' is not hexadecimal");
+    refuseFile(file, "digest '" + s + "' is not hexadecimal");
 }
 
 } // namespace
@@ -223,27 +99,37 @@ void SweepResults::writeJson(const std::string& path) const {
     std::ofstream f(path);
     if (!f)
         throw std::runtime_error("flexbeam: cannot write sweep results to " + path);
-    f << "{\n  \"sweep\": " << quoted(sweep) << ",\n  \"case_digest\": " << quoted(hex(caseDigest))
-      << ",\n  \"program_digest\": " << quoted(hex(programDigest))
-      << ",\n  \"total_cases\": " << totalCases << ",\n  \"shard\": " << quoted(shard.text())
-      << ",\n  \"merged_shards\": " << mergedShards << ",\n  \"wall_s\": " << number(wallSeconds)
-      << ",\n  \"completed\": " << completed() << ", \"diverged\": " << diverged()
-      << ", \"failed\": " << failed() << ",\n  \"records\": [";
-    for (std::size_t i = 0; i < records.size(); ++i) {
-        const SweepRecord& r = records[i];
-        f << (i ? ",\n" : "\n") << "    {\"index\": " << r.index << ", \"name\": "
-          << quoted(r.input.name) << ", \"inputs\": {";
-        for (std::size_t k = 0; k < r.input.inputs.size(); ++k)
-            f << (k ? ", " : "") << quoted(r.input.inputs[k].first) << ": "
-              << quoted(r.input.inputs[k].second);
-        f << "}, \"status\": \"" << statusName(r.status) << "\", \"message\": "
-          << quoted(r.message) << ", \"wall_s\": " << number(r.wallSeconds) << ", \"values\": {";
-        for (std::size_t k = 0; k < r.values.size(); ++k)
-            f << (k ? ", " : "") << quoted(r.values[k].first) << ": "
-              << number(r.values[k].second);
-        f << "}}";
+    Json doc;
+    doc["sweep"] = sweep;
+    doc["case_digest"] = hex(caseDigest);
+    doc["program_digest"] = hex(programDigest);
+    doc["total_cases"] = totalCases;
+    doc["shard"] = shard.text();
+    doc["merged_shards"] = mergedShards;
+    doc["wall_s"] = number(wallSeconds);
+    doc["completed"] = completed();
+    doc["diverged"] = diverged();
+    doc["failed"] = failed();
+    Json list = Json::array();
+    for (const SweepRecord& r : records) {
+        Json rec;
+        rec["index"] = r.index;
+        rec["name"] = r.input.name;
+        Json inputs = Json::object();
+        for (const auto& [k, v] : r.input.inputs)
+            inputs[k] = v;
+        rec["inputs"] = std::move(inputs);
+        rec["status"] = statusName(r.status);
+        rec["message"] = r.message;
+        rec["wall_s"] = number(r.wallSeconds);
+        Json values = Json::object();
+        for (const auto& [k, v] : r.values)
+            values[k] = number(v);
+        rec["values"] = std::move(values);
+        list.push_back(std::move(rec));
     }
-    f << "\n  ]\n}\n";
+    doc["records"] = std::move(list);
+    f << doc.dump(2) << "\n";
     if (!f)
         throw std::runtime_error("flexbeam: writing sweep results to " + path + " failed");
 }
@@ -308,37 +194,49 @@ void SweepResults::writeCsv(const std::string& path) const {
 SweepResults SweepResults::readJson(const std::string& path) {
     std::ifstream in(path);
     if (!in)
-        throw std::runtime_error("flexbeam: sweep results " + path + ": cannot open the file");
-    std::stringstream ss;
-    ss << in.rdbuf();
-    const std::string text = ss.str();
-    const Json doc = Parser(text, path).parse();
-    if (doc.type != Json::Type::Object)
-        throw std::runtime_error("flexbeam: sweep results " + path + ": not a JSON object");
+        refuseFile(path, "cannot open the file");
+    Json doc;
+    try {
+        doc = Json::parse(in);
+    } catch (const Json::parse_error& e) {
+        refuseFile(path, std::string("not a results file (") + e.what() + ")");
+    }
+    if (!doc.is_object())
+        refuseFile(path, "not a JSON object");
     SweepResults r;
-    r.sweep = doc.at("sweep", path).s;
-    r.caseDigest = fromHex(doc.at("case_digest", path).s, path);
-    r.programDigest = fromHex(doc.at("program_digest", path).s, path);
-    r.totalCases = int(toNumber(doc.at("total_cases", path), path));
-    r.shard = SweepShard::parse(doc.at("shard", path).s);
-    r.mergedShards = int(toNumber(doc.at("merged_shards", path), path));
-    r.wallSeconds = toNumber(doc.at("wall_s", path), path);
-    for (const Json& j : doc.at("records", path).a) {
+    r.sweep = text(field(doc, "sweep", path), "sweep", path);
+    r.caseDigest = fromHex(text(field(doc, "case_digest", path), "case_digest", path), path);
+    r.programDigest =
+        fromHex(text(field(doc, "program_digest", path), "program_digest", path), path);
+    r.totalCases = int(toNumber(field(doc, "total_cases", path), path));
+    r.shard = SweepShard::parse(text(field(doc, "shard", path), "shard", path));
+    r.mergedShards = int(toNumber(field(doc, "merged_shards", path), path));
+    r.wallSeconds = toNumber(field(doc, "wall_s", path), path);
+    const Json& records = field(doc, "records", path);
+    if (!records.is_array())
+        refuseFile(path, "field 'records' is not a list");
+    for (const Json& j : records) {
         SweepRecord rec;
-        rec.index = int(toNumber(j.at("index", path), path));
-        rec.input.name = j.at("name", path).s;
-        for (const auto& [k, v] : j.at("inputs", path).o)
-            rec.input.inputs.emplace_back(k, v.s);
-        const std::string st = j.at("status", path).s;
+        rec.index = int(toNumber(field(j, "index", path), path));
+        rec.input.name = text(field(j, "name", path), "name", path);
+        const Json& inputs = field(j, "inputs", path);
+        if (!inputs.is_object())
+            refuseFile(path, "field 'inputs' is not an object");
+        for (const auto& [k, v] : inputs.items())
+            rec.input.inputs.emplace_back(k, text(v, k, path));
+        const std::string st = text(field(j, "status", path), "status", path);
         rec.status = st == "completed"  ? SweepRecord::Status::Completed
                      : st == "diverged" ? SweepRecord::Status::Diverged
                      : st == "failed"
                          ? SweepRecord::Status::Failed
                          : throw std::runtime_error("flexbeam: sweep results " + path +
                                                     ": unknown status '" + st + "'");
-        rec.message = j.at("message", path).s;
-        rec.wallSeconds = toNumber(j.at("wall_s", path), path);
-        for (const auto& [k, v] : j.at("values", path).o)
+        rec.message = text(field(j, "message", path), "message", path);
+        rec.wallSeconds = toNumber(field(j, "wall_s", path), path);
+        const Json& values = field(j, "values", path);
+        if (!values.is_object())
+            refuseFile(path, "field 'values' is not an object");
+        for (const auto& [k, v] : values.items())
             rec.values.emplace_back(k, toNumber(v, path));
         r.records.push_back(std::move(rec));
     }
