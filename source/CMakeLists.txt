@@ -13,6 +13,10 @@
 #                                               recorder, sweeps and shards,
 #                                               integrators by name, the
 #                                               Visualizer helper.
+#   flexbeam_analysis source/flexbeam/analysis/ analyses of a whole model:
+#                                               linearization, modal analysis,
+#                                               Campbell diagrams (beside runs,
+#                                               on the Simbody layer).
 # flexbeam::flexbeam is all of them (what <flexbeam/flexbeam.h> declares).
 
 # The build flags every layer shares.
@@ -122,20 +126,34 @@ if(FLEXBEAM_SIMBODY_VISUALIZER)
         COMPILE_DEFINITIONS "FLEXBEAM_SIMBODY_VISUALIZER_DIR=\"${flexbeam_viz_dir}\"")
 endif()
 
+# ---- the analyses of a whole model ----------------------------------------
+add_library(flexbeam_analysis
+    flexbeam/analysis/Eigenproblem.cpp
+    flexbeam/analysis/Linearization.cpp
+    flexbeam/analysis/ModalAnalysis.cpp
+    flexbeam/analysis/CampbellDiagram.cpp
+)
+add_library(flexbeam::analysis ALIAS flexbeam_analysis)
+target_link_libraries(flexbeam_analysis PUBLIC flexbeam_simbody)
+flexbeam_layer_flags(flexbeam_analysis)
+
 # ---- everything ------------------------------------------------------------
 add_library(flexbeam INTERFACE)
 add_library(flexbeam::flexbeam ALIAS flexbeam)
-target_link_libraries(flexbeam INTERFACE flexbeam_model flexbeam_simbody flexbeam_runs)
+target_link_libraries(flexbeam INTERFACE flexbeam_model flexbeam_simbody flexbeam_runs
+                                         flexbeam_analysis)
 
 # Installed as flexbeam::model, flexbeam::simbody, flexbeam::runs and
 # flexbeam::flexbeam, the names of the aliases above.
 set_target_properties(flexbeam_model PROPERTIES EXPORT_NAME model)
 set_target_properties(flexbeam_simbody PROPERTIES EXPORT_NAME simbody)
 set_target_properties(flexbeam_runs PROPERTIES EXPORT_NAME runs)
+set_target_properties(flexbeam_analysis PROPERTIES EXPORT_NAME analysis)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS flexbeam flexbeam_model flexbeam_simbody flexbeam_runs EXPORT flexbeamTargets
+install(TARGETS flexbeam flexbeam_model flexbeam_simbody flexbeam_runs flexbeam_analysis
+    EXPORT flexbeamTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY flexbeam DESTINATION include FILES_MATCHING PATTERN "*.h")

@@ -1,6 +1,7 @@
 #!/bin/sh
 # The layers' include rule (source/DESIGN.md §7): dependencies run one way,
 #   model  <-  simbody  <-  runs
+#                       <-  analysis
 # A file of a layer includes only headers of its own layer and of the layers
 # below it; the model layer includes no Simbody or SimTK header at all.
 # Usage: check_layers.sh SOURCE_DIR   (the folder holding flexbeam/)
@@ -21,9 +22,13 @@ check() {
 }
 check model 'Simbody|SimTK|simbody/|simmath|molmodel' \
     "the model layer (flexbeam/model) must not include Simbody: it is plain C++/Eigen"
-check model 'flexbeam/(simbody|runs)/|flexbeam/flexbeam\.h' \
+check model 'flexbeam/(simbody|runs|analysis)/|flexbeam/flexbeam\.h' \
     "the model layer must not include a header of a layer above it"
-check simbody 'flexbeam/runs/|flexbeam/flexbeam\.h' \
-    "the Simbody layer (flexbeam/simbody) must not include the tools around runs"
-[ "$status" -eq 0 ] && echo "check_layers: every include follows the layers (model <- simbody <- runs)"
+check simbody 'flexbeam/(runs|analysis)/|flexbeam/flexbeam\.h' \
+    "the Simbody layer (flexbeam/simbody) must not include the layers built on it"
+check analysis 'flexbeam/runs/|flexbeam/flexbeam\.h' \
+    "the analyses (flexbeam/analysis) must not include the tools around runs"
+check runs 'flexbeam/analysis/|flexbeam/flexbeam\.h' \
+    "the tools around runs (flexbeam/runs) must not include the analyses"
+[ "$status" -eq 0 ] && echo "check_layers: every include follows the layers (model <- simbody <- runs, analysis)"
 exit "$status"

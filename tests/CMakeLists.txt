@@ -44,6 +44,9 @@ flexbeam_test(test_history_recorder)
 flexbeam_test(test_nonuniform)
 flexbeam_test(test_section_table)
 flexbeam_test(test_sweep)
+flexbeam_test(test_modal_analysis)
+# The two-link arm as a rigid-finite-element chain (validation/RigidFiniteElements.h).
+target_include_directories(test_modal_analysis PRIVATE ${CMAKE_SOURCE_DIR}/validation)
 
 # Shards of a sweep in separate processes, and on a local Slurm cluster
 # (skipped, with the reason, where Slurm cannot start: it needs root and the

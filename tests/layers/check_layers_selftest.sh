@@ -30,6 +30,6 @@ broken '#include <Simbody.h>' flexbeam/model/BeamModel.cpp \
 broken '#include "flexbeam/simbody/Beam.h"' flexbeam/model/SectionProfile.h \
     "the model layer must not include a header of a layer above it"
 broken '#include "flexbeam/runs/Sweep.h"' flexbeam/simbody/Coupling.cpp \
-    "the Simbody layer (flexbeam/simbody) must not include the tools around runs"
+    "the Simbody layer (flexbeam/simbody) must not include the layers built on it"
 [ "$fail" -eq 0 ] && echo "layer check self-test passed"
 exit "$fail"

@@ -71,5 +71,18 @@ inline std::vector<RotatingCantileverEntry> rotatingCantileverTable() {
             {4, 5.5850}, {5, 6.4495}, {10, 11.2023}};
 }
 
+// The same table, first three flapwise modes (lambda_1..3), T = 0..12.
+struct WrightRow {
+    double speed;     ///< T
+    double lambda[3]; ///< lambda_1, lambda_2, lambda_3
+};
+inline std::vector<WrightRow> wrightFlapwiseTable() {
+    return {{0, {3.5160, 22.0345, 61.6972}},  {1, {3.6816, 22.1810, 61.8418}},
+            {2, {4.1373, 22.6149, 62.2732}},  {3, {4.7973, 23.3203, 62.9850}},
+            {4, {5.5850, 24.2733, 63.9668}},  {5, {6.4495, 25.4461, 65.2050}},
+            {6, {7.3604, 26.8091, 66.6840}},  {8, {9.2568, 29.9954, 70.2930}},
+            {10, {11.2023, 33.6404, 74.6493}}, {12, {13.1702, 37.6031, 79.6145}}};
+}
+
 } // namespace flexbeam::reference
 #endif

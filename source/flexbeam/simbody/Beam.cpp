@@ -234,6 +234,16 @@ Vector Beam::getQ(const State& s) const {
 Vector Beam::getQDot(const State& s) const {
     return toSimTK(concatenated(pieces(), [&](int p) { return guts_->qd(s, p); }));
 }
+Vector Beam::getQDotDot(const State& s) const {
+    const SimTK::Vector& zdot = guts_->getZDot(s);
+    return toSimTK(concatenated(pieces(), [&](int p) {
+        const int n = guts_->beam(p).model->numCoordinates(), z0 = guts_->zOffset(p);
+        Eigen::VectorXd a(n);
+        for (int i = 0; i < n; ++i)
+            a[i] = zdot[z0 + n + i];
+        return a;
+    }));
+}
 void Beam::setCoordinates(State& s, const Vector& v, bool rates) const {
     const Eigen::VectorXd all = toEigen(v);
     if (all.size() != getNumCoordinates()) {

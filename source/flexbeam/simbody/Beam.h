@@ -161,6 +161,9 @@ public:
     SimTK::Vector getQ(const SimTK::State& state) const;
     /** Their rates. */
     SimTK::Vector getQDot(const SimTK::State& state) const;
+    /** Accelerations of the coordinates getQ() returns (Stage::Acceleration):
+    the beam's part of the system's state derivative. */
+    SimTK::Vector getQDotDot(const SimTK::State& state) const;
     /** The FE DOFs q = Phi eta (= getQ() without modal reduction). */
     SimTK::Vector getFEDeformation(const SimTK::State& state) const;
     /** Sets the coordinates getQ() returns (size getNumCoordinates()). */
@@ -262,6 +265,7 @@ public:
     ///@}
 
 private:
+    friend class BeamSubsystem;
     Beam(BeamSubsystem::Guts* guts, int index, bool single)
         : guts_(guts), index_(index), single_(single) {}
     /** The subsystem's beams this handle addresses, in piece order. */

@@ -1,9 +1,12 @@
 #include "flexbeam/simbody/BeamSubsystem.h"
 
+#include "flexbeam/simbody/Beam.h"
+
 #include "flexbeam/simbody/SimbodyEigen.h"
 #include "flexbeam/simbody/detail/BeamSubsystemGuts.h"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -150,6 +153,59 @@ void BeamSubsystem::assembleCarriedBodies(State& state) const {
 }
 int BeamSubsystem::getNumBeams() const {
     return getGuts().numBeams();
+}
+// find() relies on this: the handle is its base and nothing more.
+static_assert(sizeof(BeamSubsystem) == sizeof(SimTK::ForceSubsystem),
+              "BeamSubsystem must add no data to SimTK::ForceSubsystem");
+
+const BeamSubsystem* BeamSubsystem::find(const SimTK::MultibodySystem& system) {
+    for (SimTK::SubsystemIndex i(0); i < system.getNumSubsystems(); ++i) {
+        const SimTK::Subsystem& sub = system.getSubsystem(i);
+        if (dynamic_cast<const Guts*>(&sub.getSubsystemGuts()))
+            // The System keeps its subsystems as Subsystem handles; a
+            // BeamSubsystem handle adds no data to its base, so the System's
+            // handle is this subsystem's (Simbody's own downcast() idiom).
+            return static_cast<const BeamSubsystem*>(&sub);
+    }
+    return nullptr;
+}
+Beam BeamSubsystem::getBeam(int index) const {
+    const Guts& g = getGuts();
+    if (index < 0 || index >= g.numBeams())
+        throw std::out_of_range("flexbeam::BeamSubsystem::getBeam: beam " +
+                                std::to_string(index) + " does not exist (the subsystem has " +
+                                std::to_string(g.numBeams()) + ")");
+    // A later piece of a split beam is addressed alone; a first piece (or an
+    // unsplit beam) with everything it is made of.
+    for (int b = 0; b < g.numBeams(); ++b) {
+        const std::vector<int>& pieces = g.beam(b).pieces;
+        if (pieces.size() > 1 && pieces.front() != index &&
+            std::find(pieces.begin(), pieces.end(), index) != pieces.end())
+            return Beam(const_cast<Guts*>(&g), index, true);
+    }
+    return Beam(const_cast<Guts*>(&g), index, false);
+}
+std::vector<Beam> BeamSubsystem::getBeams() const {
+    const Guts& g = getGuts();
+    std::vector<bool> laterPiece(std::size_t(g.numBeams()), false);
+    for (int b = 0; b < g.numBeams(); ++b) {
+        const std::vector<int>& pieces = g.beam(b).pieces;
+        for (std::size_t i = 1; i < pieces.size(); ++i)
+            laterPiece[std::size_t(pieces[i])] = true;
+    }
+    std::vector<Beam> out;
+    for (int b = 0; b < g.numBeams(); ++b)
+        if (!laterPiece[std::size_t(b)])
+            out.push_back(Beam(const_cast<Guts*>(&g), b, false));
+    return out;
+}
+bool BeamSubsystem::isCarried(SimTK::MobilizedBodyIndex body) const {
+    const Guts& g = getGuts();
+    for (int b = 0; b < g.numBeams(); ++b)
+        for (const auto& c : g.beam(b).carried)
+            if (c.body == body)
+                return true;
+    return false;
 }
 int BeamSubsystem::getNumForwardDynamicsCalls(const State& state) const {
     return getGuts().forwardDynamicsCalls(state);

@@ -6,8 +6,11 @@ MultibodySystem and couples them exactly to the rigid system. */
 
 #include <Simbody.h>
 #include <limits>
+#include <vector>
 
 namespace flexbeam {
+
+class Beam;
 
 /** How a Simbody Visualizer draws the beams (BeamSubsystem::setDrawing()).
 Drawing never changes the simulation. */
@@ -118,8 +121,26 @@ public:
     StaticSolution solveStaticEquilibrium(SimTK::State& state, double tolerance = 1e-10,
                                           int maxIterations = 50) const;
 
-    /** Number of beams in the subsystem. */
+    /** The beam subsystem of @p system (a handle to it, valid as long as
+    the system lives), or nullptr if the system has none. */
+    static const BeamSubsystem* find(const SimTK::MultibodySystem& system);
+
+    /** Number of beams in the subsystem, each piece of a beam split into
+    floating frames counted as a beam of its own (getBeam()). */
     int getNumBeams() const;
+    /** Beam number @p index (0 <= index < getNumBeams(), Beam::getIndex()):
+    a beam as its constructor made it, or one piece of a beam split into
+    floating frames, alone (as Beam::getPiece() returns it). Throws
+    std::out_of_range for an index that does not exist. */
+    Beam getBeam(int index) const;
+    /** Every beam as the user made it, in construction order: a beam split
+    into floating frames once (with all its pieces; Beam::getPiece()), a
+    beam clamped to another beam's section as a beam of its own. */
+    std::vector<Beam> getBeams() const;
+    /** Whether mobilized body @p body is carried by a beam (Beam::carry()):
+    its mobilities then follow the beam's section and are not independent
+    coordinates of the system. */
+    bool isCarried(SimTK::MobilizedBodyIndex body) const;
 
     /** Sum of the beams' kinetic energies (carried bodies included, second
     order) minus the carried bodies' energy the matter subsystem counts too,
