@@ -9,7 +9,10 @@ add_library(flexbeam_validation_harness STATIC
     harness/RunCache.cpp
     harness/Signals.cpp)
 target_include_directories(flexbeam_validation_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(flexbeam_validation_harness PUBLIC flexbeam::flexbeam Threads::Threads)
+# nlohmann-json (header-only): the JSON outputs and the run cache; public,
+# since harness/Signals.h gives the drivers their JSON numbers.
+target_link_libraries(flexbeam_validation_harness PUBLIC flexbeam::flexbeam Threads::Threads
+                      nlohmann_json::nlohmann_json)
 
 add_executable(paper_validation paper_validation.cpp)
 target_link_libraries(paper_validation PRIVATE flexbeam_validation_harness)
@@ -38,7 +41,7 @@ target_link_libraries(loads_validation PRIVATE flexbeam_validation_harness)
 # Large deflection: floating frames against the exact Euler elastica.
 add_executable(floating_frames_validation floating_frames_validation.cpp)
 target_include_directories(floating_frames_validation PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-target_link_libraries(floating_frames_validation PRIVATE flexbeam::flexbeam)
+target_link_libraries(floating_frames_validation PRIVATE flexbeam_validation_harness)
 
 # Non-uniform sections: stepped and tapered beams against closed forms and a
 # shooting solution (the references and cases are shared with the tests).

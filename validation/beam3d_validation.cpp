@@ -26,7 +26,9 @@
 
 using namespace flexbeam;
 using flexbeam::validation::CommandLine;
-using flexbeam::validation::num;
+using flexbeam::validation::jsonNum;
+using flexbeam::validation::jsonNums;
+using Json = nlohmann::ordered_json;
 using flexbeam::validation::parseCommandLine;
 using SimTK::MobilizedBody;
 using SimTK::State;
@@ -74,13 +76,6 @@ std::vector<double> familyLambdas(const BeamModel& m, const std::vector<int>& do
     for (int i = 0; i < k; ++i)
         l.push_back(std::sqrt(std::max(0.0, es.eigenvalues()[i])) * t);
     return l;
-}
-
-std::string list(const std::vector<double>& v) {
-    std::string s = "[";
-    for (std::size_t i = 0; i < v.size(); ++i)
-        s += (i ? ", " : "") + num(v[i]);
-    return s + "]";
 }
 
 // Part D: the blade. rho = 1 kg/m, L = 2 m, flap EI_y = 500 N m^2 (weak),
@@ -229,7 +224,7 @@ int main(int argc, char** argv) {
         }
         const std::filesystem::path out = cl.out;
         std::filesystem::create_directories(out / "data");
-        std::ofstream j(out / "beam3d.json");
+        Json j;
         int failures = 0;
 
         // A. Wright et al.'s cantilever: EI_y = EI_z, no hub radius, no tip.
@@ -250,9 +245,10 @@ int main(int argc, char** argv) {
         std::printf("A. rotating cantilever, flapwise lambda_1..3 (n = %d)\n", n);
         std::printf("   T   published (Wright et al.)     shooting ODE             flexbeam "
                     "CCM              max rel. error\n");
-        j << "{\n  \"frequencies\": {\"n\": " << n << ", \"rows\": [\n";
+        Json& freq = j["frequencies"];
+        freq["n"] = n;
+        Json& rows = freq["rows"] = Json::array();
         double worstFlap = 0, worstLag = 0, worstOde = 0;
-        bool firstRow = true;
         for (const PublishedRow& row : kWright) {
             reference::RotatingCantilever rc;
             rc.speed = row.T;
@@ -277,15 +273,13 @@ int main(int argc, char** argv) {
                         "%.1e\n",
                         row.T, pub[0], pub[1], pub[2], ode[0], ode[1], ode[2], f[0], f[1], f[2],
                         ef);
-            j << (firstRow ? "" : ",\n") << "    {\"T\": " << row.T
-              << ", \"published\": " << list(pub) << ", \"ode\": " << list(ode)
-              << ", \"flap\": " << list(f) << ", \"lag\": " << list(l)
-              << ", \"lag_published\": " << list(lagPub) << ", \"tlm_flap\": " << list(ft)
-              << "}";
-            firstRow = false;
+            rows.push_back({{"T", jsonNum(row.T)}, {"published", jsonNums(pub)},
+                            {"ode", jsonNums(ode)}, {"flap", jsonNums(f)}, {"lag", jsonNums(l)},
+                            {"lag_published", jsonNums(lagPub)}, {"tlm_flap", jsonNums(ft)}});
         }
-        j << "\n  ], \"worst_flap\": " << num(worstFlap) << ", \"worst_lag\": " << num(worstLag)
-          << ", \"worst_ode\": " << num(worstOde) << "},\n";
+        freq["worst_flap"] = jsonNum(worstFlap);
+        freq["worst_lag"] = jsonNum(worstLag);
+        freq["worst_ode"] = jsonNum(worstOde);
         std::printf("   worst relative error: flap %.1e, lag %.1e, shooting ODE vs table %.1e\n",
                     worstFlap, worstLag, worstOde);
         // The table has 4 decimals; the FE (n = 16) is converged to < 1e-5.
@@ -296,8 +290,7 @@ int main(int argc, char** argv) {
 
         // B. Hub radius and tip mass, against the shooting solution.
         std::printf("B. hub radius delta = r/L and tip mass mu = m_t/(rho L), T = 6\n");
-        j << "  \"hub\": [\n";
-        bool firstHub = true;
+        Json& hub = j["hub"] = Json::array();
         double worstHub = 0;
         for (double delta : {0.0, 0.5, 1.0})
             for (double mu : {0.0, 0.5}) {
@@ -323,12 +316,10 @@ int main(int argc, char** argv) {
                 std::printf("   delta %.1f mu %.1f: ODE %8.4f %8.4f %8.4f  flexbeam %8.4f "
                             "%8.4f %8.4f  (max rel. error %.1e, lag included)\n",
                             delta, mu, ode[0], ode[1], ode[2], f[0], f[1], f[2], e);
-                j << (firstHub ? "" : ",\n") << "    {\"delta\": " << delta << ", \"mu\": " << mu
-                  << ", \"T\": 6, \"ode\": " << list(ode) << ", \"flap\": " << list(f)
-                  << ", \"lag\": " << list(l) << ", \"error\": " << num(e) << "}";
-                firstHub = false;
+                hub.push_back({{"delta", jsonNum(delta)}, {"mu", jsonNum(mu)}, {"T", 6},
+                               {"ode", jsonNums(ode)}, {"flap", jsonNums(f)},
+                               {"lag", jsonNums(l)}, {"error", jsonNum(e)}});
             }
-        j << "\n  ],\n";
         if (worstHub > 1e-4) {
             std::printf("   CHECK FAILED: hub radius / tip mass\n");
             ++failures;
@@ -345,9 +336,8 @@ int main(int argc, char** argv) {
         const auto twist = dofsOf(mt, {Dof::Twist});
         const std::vector<double> w0 = familyLambdas(mt, twist, 0.0, 0.0, 1.0, 3);
         std::printf("C. twist frequencies of the blade (rad/s) against Omega\n");
-        j << "  \"torsion\": [\n";
+        Json& torsion = j["torsion"] = Json::array();
         double worstTwist = 0;
-        bool firstTw = true;
         for (double Omega : {0.0, 10.0, 20.0, 30.0, 40.0}) {
             const std::vector<double> w = familyLambdas(mt, twist, Omega, blade.r, 1.0, 3);
             std::vector<double> expected;
@@ -361,11 +351,9 @@ int main(int argc, char** argv) {
             worstTwist = std::max(worstTwist, e);
             std::printf("   Omega %4.0f: %8.3f %8.3f %8.3f (closed form %8.3f %8.3f %8.3f)\n",
                         Omega, w[0], w[1], w[2], expected[0], expected[1], expected[2]);
-            j << (firstTw ? "" : ",\n") << "    {\"Omega\": " << Omega << ", \"flexbeam\": "
-              << list(w) << ", \"expected\": " << list(expected) << "}";
-            firstTw = false;
+            torsion.push_back({{"Omega", jsonNum(Omega)}, {"flexbeam", jsonNums(w)},
+                               {"expected", jsonNums(expected)}});
         }
-        j << "\n  ],\n";
         if (worstTwist > 1e-9) {
             std::printf("   CHECK FAILED: propeller moment\n");
             ++failures;
@@ -395,9 +383,13 @@ int main(int argc, char** argv) {
         const double rest = reference::staticFlapDroop(blade.EIflap, blade.rho, blade.L, 0,
                                                        blade.r, blade.tipMass, blade.g);
         std::printf("D. tip droop at the end of each spin-up (m); static ODE solution\n");
-        j << "  \"droop\": {\"rest_ode\": " << num(rest) << ", \"L\": " << blade.L
-          << ", \"elements\": " << blade.elements << ", \"spin_up_s\": " << blade.spinUp
-          << ", \"hold_s\": " << blade.hold << ", \"runs\": [\n";
+        Json& droop = j["droop"];
+        droop["rest_ode"] = jsonNum(rest);
+        droop["L"] = jsonNum(blade.L);
+        droop["elements"] = blade.elements;
+        droop["spin_up_s"] = jsonNum(blade.spinUp);
+        droop["hold_s"] = jsonNum(blade.hold);
+        Json& droopRuns = droop["runs"] = Json::array();
         double worstDroop = 0;
         for (std::size_t i = 0; i < runs.size(); ++i) {
             const DroopRun& r = runs[i];
@@ -423,20 +415,20 @@ int main(int argc, char** argv) {
             else
                 std::printf("   %-8s Omega %4.0f rad/s: DIVERGED (%s); wall %.1f s\n",
                             r.key.c_str(), r.Omega, r.diverged.c_str(), r.wall);
-            j << "    {\"key\": \"" << r.key << "\", \"model\": \""
-              << (r.model == DeformationModel::CCM ? "CCM" : "TLM")
-              << "\", \"Omega\": " << r.Omega << ", \"droop\": " << num(r.droop)
-              << ", \"ode\": " << num(r.ode) << ", \"wall_s\": " << num(r.wall)
-              << ", \"end_time_s\": " << num(r.t.empty() ? NAN : r.t.back())
-              << ", \"diverged\": \"" << r.diverged << "\"}"
-              << (i + 1 < runs.size() ? ",\n" : "\n");
+            droopRuns.push_back({{"key", r.key},
+                                 {"model", r.model == DeformationModel::CCM ? "CCM" : "TLM"},
+                                 {"Omega", jsonNum(r.Omega)}, {"droop", jsonNum(r.droop)},
+                                 {"ode", jsonNum(r.ode)}, {"wall_s", jsonNum(r.wall)},
+                                 {"end_time_s", jsonNum(r.t.empty() ? NAN : r.t.back())},
+                                 {"diverged", r.diverged}});
         }
-        j << "  ], \"worst_ccm\": " << num(worstDroop) << "},\n";
+        droop["worst_ccm"] = jsonNum(worstDroop);
         if (worstDroop > 1e-3) {
             std::printf("   CHECK FAILED: CCM droop\n");
             ++failures;
         }
-        j << "  \"failures\": " << failures << "\n}\n";
+        j["failures"] = failures;
+        flexbeam::validation::writeJson(out / "beam3d.json", j);
         std::printf("beam3d: %s\n", failures ? "CHECKS FAILED" : "all checks ok");
         return failures ? 1 : 0;
     } catch (const std::exception& e) {

@@ -9,13 +9,13 @@
 // Writes OUT/floating_frames.json for make_floating_frames.py.
 // Usage: floating_frames_validation [--out DIR]
 #include "TipLoadedCantilever.h"
+#include "harness/Signals.h"
 #include "reference/Elastica.h"
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <string>
 
@@ -55,14 +55,16 @@ int main(int argc, char** argv) {
             }
         }
         std::filesystem::create_directories(out);
-        std::ofstream j(std::filesystem::path(out) / "floating_frames.json");
-        j.precision(10);
-        j << "{\n  \"cantilever\": {\"L_m\": 1, \"EI_N_m2\": 1, \"rho_kg_m\": 1, "
-             "\"elements\": 16},\n  \"elastica\": [";
+        using flexbeam::validation::jsonNum;
+        using Json = nlohmann::ordered_json;
+        // Numbers to 10 significant digits.
+        auto num10 = [](double v) { return jsonNum(v, 10); };
+        Json j;
+        j["cantilever"] = {{"L_m", 1}, {"EI_N_m2", 1}, {"rho_kg_m", 1}, {"elements", 16}};
+        Json& elastica = j["elastica"] = Json::array();
         std::printf("Elastica: cantilever under a dead tip load, n = 16, static solve\n");
         std::printf("  %7s %3s %10s %10s %11s %11s %11s %6s\n", "PL2/EI", "k", "v/L",
                     "exact", "err v", "err short.", "tip angle", "iter");
-        bool first = true;
         for (double load : {0.25, 0.5, 1.0, 2.0, 3.0, 5.0}) {
             const flexbeam::reference::ElasticaTip exact = flexbeam::reference::elasticaTip(load);
             for (int k : {1, 2, 4, 8}) {
@@ -71,17 +73,21 @@ int main(int argc, char** argv) {
                 const double es = std::abs(r.shortening - exact.shortening) / exact.shortening;
                 std::printf("  %7.2f %3d %10.6f %10.6f %11.3e %11.3e %11.4f %6d\n", load, k,
                             r.deflection, exact.deflection, ev, es, r.angle, r.iterations);
-                j << (first ? "" : ",") << "\n    {\"load\": " << load << ", \"pieces\": " << k
-                  << ", \"tip_error\": " << ev << ", \"shortening_error\": " << es
-                  << ", \"deflection\": " << r.deflection << ", \"shortening\": " << r.shortening
-                  << ", \"tip_angle\": " << r.angle << ", \"exact_deflection\": "
-                  << exact.deflection << ", \"exact_shortening\": " << exact.shortening
-                  << ", \"exact_angle\": " << exact.angle << ", \"newton_iterations\": "
-                  << r.iterations << ", \"wall_s\": " << r.wall << "}";
-                first = false;
+                elastica.push_back({{"load", num10(load)},
+                                    {"pieces", k},
+                                    {"tip_error", num10(ev)},
+                                    {"shortening_error", num10(es)},
+                                    {"deflection", num10(r.deflection)},
+                                    {"shortening", num10(r.shortening)},
+                                    {"tip_angle", num10(r.angle)},
+                                    {"exact_deflection", num10(exact.deflection)},
+                                    {"exact_shortening", num10(exact.shortening)},
+                                    {"exact_angle", num10(exact.angle)},
+                                    {"newton_iterations", r.iterations},
+                                    {"wall_s", num10(r.wall)}});
             }
         }
-        j << "\n  ]\n}\n";
+        flexbeam::validation::writeJson(std::filesystem::path(out) / "floating_frames.json", j);
         return 0;
     } catch (const std::exception& e) {
         std::cerr << "floating_frames_validation: " << e.what() << "\n";

@@ -333,17 +333,21 @@ int main(int argc, char** argv) {
         }
 
         // Richardson extrapolation of the RFE chain (second order in 1/m).
-        std::ofstream j(out / "links.json");
-        j << "{\n  \"arm\": {\"L1_m\": " << arm.L1 << ", \"L2_m\": " << arm.L2
-          << ", \"rho_kg_m\": " << arm.rho << ", \"EI_N_m2\": " << arm.EI
-          << ", \"elbow_kg\": " << arm.elbowMass
-          << ", \"payload_kg\": " << arm.payloadMass
-          << ", \"elbow_spring_N_m_rad\": " << arm.elbowSpring
-          << ", \"move_s\": " << arm.moveTime << ", \"duration_s\": " << arm.duration
-          << ", \"accuracy\": " << kAccuracy << ", \"rfe_m\": [" << ms[0] << ", " << ms[1]
-          << ", " << ms[2] << "], \"extrapolated_from\": [" << ms[1] << ", " << ms[2]
-          << "]},\n";
-        bool firstCase = true;
+        using Json = nlohmann::ordered_json;
+        Json j;
+        Json& armJson = j["arm"];
+        armJson["L1_m"] = jsonNum(arm.L1);
+        armJson["L2_m"] = jsonNum(arm.L2);
+        armJson["rho_kg_m"] = jsonNum(arm.rho);
+        armJson["EI_N_m2"] = jsonNum(arm.EI);
+        armJson["elbow_kg"] = jsonNum(arm.elbowMass);
+        armJson["payload_kg"] = jsonNum(arm.payloadMass);
+        armJson["elbow_spring_N_m_rad"] = jsonNum(arm.elbowSpring);
+        armJson["move_s"] = jsonNum(arm.moveTime);
+        armJson["duration_s"] = jsonNum(arm.duration);
+        armJson["accuracy"] = jsonNum(kAccuracy);
+        armJson["rfe_m"] = {ms[0], ms[1], ms[2]};
+        armJson["extrapolated_from"] = {ms[1], ms[2]};
         for (const std::string sfx : {"", "_half", "_double"}) {
             const std::string m0 = std::to_string(ms[0]), m1 = std::to_string(ms[1]),
                               m2 = std::to_string(ms[2]);
@@ -362,36 +366,32 @@ int main(int argc, char** argv) {
                             const std::vector<double>& c) {
                 return std::log2(rms(a, b) / rms(b, c));
             };
-            j << (firstCase ? "" : ",\n") << "  \""
-              << (sfx.empty() ? "theta1" : sfx == "_half" ? "theta0.5" : "theta2")
-              << "\": {\n    \"theta_rad\": " << coarse.Theta << ",\n";
-            firstCase = false;
-            j << "    \"rfe_observed_order\": {\"tip1\": "
-              << num(order(coarse.tip1, mid.tip1, fine.tip1))
-              << ", \"tip2\": " << num(order(coarse.tip2, mid.tip2, fine.tip2))
-              << ", \"elbow\": " << num(order(coarse.elbow, mid.elbow, fine.elbow))
-              << "},\n";
-            j << "    \"amplitude\": {\"tip1_m\": " << num(maxAbs(ext.tip1))
-              << ", \"tip2_m\": " << num(maxAbs(ext.tip2))
-              << ", \"elbow_rad\": " << num(maxAbs(ext.elbow)) << "},\n";
-            j << "    \"runs\": {";
-            bool first = true;
+            Json& c = j[sfx.empty() ? "theta1" : sfx == "_half" ? "theta0.5" : "theta2"];
+            c["theta_rad"] = jsonNum(coarse.Theta);
+            c["rfe_observed_order"] = {
+                {"tip1", jsonNum(order(coarse.tip1, mid.tip1, fine.tip1))},
+                {"tip2", jsonNum(order(coarse.tip2, mid.tip2, fine.tip2))},
+                {"elbow", jsonNum(order(coarse.elbow, mid.elbow, fine.elbow))}};
+            c["amplitude"] = {{"tip1_m", jsonNum(maxAbs(ext.tip1))},
+                              {"tip2_m", jsonNum(maxAbs(ext.tip2))},
+                              {"elbow_rad", jsonNum(maxAbs(ext.elbow))}};
+            Json& caseRuns = c["runs"] = Json::object();
             for (const ArmRun& r : runs) {
                 if (r.Theta != coarse.Theta || !r.error.empty())
                     continue;
-                j << (first ? "" : ",") << "\n      \"" << r.key << "\": {\"model\": \""
-                  << r.model << "\", \"n\": " << r.n << ", \"modes\": " << r.modes
-                  << ", \"pieces\": " << r.pieces
-                  << ", \"rms_tip1_m\": " << num(rms(r.tip1, ext.tip1))
-                  << ", \"rms_tip2_m\": " << num(rms(r.tip2, ext.tip2))
-                  << ", \"rms_elbow_rad\": " << num(rms(r.elbow, ext.elbow))
-                  << ", \"wall_s\": " << num(r.wall) << ", \"steps\": " << r.steps
-                  << ", \"max_attachment_error_m\": " << num(r.maxAttachment)
-                  << ", \"energy_budget_J\": " << num(r.energyBudget)
-                  << ", \"motion_work_J\": " << num(r.motionWork) << "}";
-                first = false;
+                caseRuns[r.key] = {{"model", r.model},
+                                   {"n", r.n},
+                                   {"modes", r.modes},
+                                   {"pieces", r.pieces},
+                                   {"rms_tip1_m", jsonNum(rms(r.tip1, ext.tip1))},
+                                   {"rms_tip2_m", jsonNum(rms(r.tip2, ext.tip2))},
+                                   {"rms_elbow_rad", jsonNum(rms(r.elbow, ext.elbow))},
+                                   {"wall_s", jsonNum(r.wall)},
+                                   {"steps", r.steps},
+                                   {"max_attachment_error_m", jsonNum(r.maxAttachment)},
+                                   {"energy_budget_J", jsonNum(r.energyBudget)},
+                                   {"motion_work_J", jsonNum(r.motionWork)}};
             }
-            j << "\n    }\n  }";
             const int nFinest = meshesAt(coarse.Theta).back();
             const ArmRun& fb = *byKey.at("flexbeam_n" + std::to_string(nFinest) + sfx);
             std::printf("\nTwo-link flexible arm, Theta = %.1f rad (RFE observed order: "
@@ -414,15 +414,14 @@ int main(int argc, char** argv) {
                 "max attachment error %.2e m\n",
                 nFinest, fb.energyBudget, fb.motionWork, fb.maxAttachment);
         }
-        j << ",\n  \"failed_runs\": {";
-        for (std::size_t i = 0; i < failedSplits.size(); ++i) {
-            std::string msg = failedSplits[i].second;
-            for (char& c : msg)
+        Json& failed = j["failed_runs"] = Json::object();
+        for (auto [key, msg] : failedSplits) {
+            for (char& c : msg) // as links.json has always carried the message
                 if (c == '"' || c == '\n' || c == '\\')
                     c = ' ';
-            j << (i ? ", " : "") << "\"" << failedSplits[i].first << "\": \"" << msg << "\"";
+            failed[key] = msg;
         }
-        j << "}\n}\n";
+        writeJson(out / "links.json", j);
         return 0;
     } catch (const std::exception& e) {
         std::cerr << "links_validation: " << e.what() << "\n";

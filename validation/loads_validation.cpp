@@ -21,7 +21,8 @@
 
 using namespace flexbeam;
 using flexbeam::validation::HubBeamRun;
-using flexbeam::validation::num;
+using flexbeam::validation::jsonNum;
+using Json = nlohmann::ordered_json;
 
 namespace {
 
@@ -249,12 +250,13 @@ int main(int argc, char** argv) {
                   << x.hubTangential << "," << x.stress << "\n";
         }
 
-        std::ofstream j(out / "loads.json");
-        j << "{\n  \"reference_n\": " << nRef << ", \"duration_ex2_s\": " << duration2 << ",\n";
+        Json j;
+        j["reference_n"] = nRef;
+        j["duration_ex2_s"] = jsonNum(duration2);
         double worstConsistency = 0;
         for (const std::string ex : {"ex1", "ex2"}) {
             const LoadRun& ref = find(ex + "_n" + std::to_string(nRef));
-            j << "  \"" << ex << "\": [\n";
+            Json& rows = j[ex] = Json::array();
             std::printf("%s: RMS differences against the n = %d force summation "
                         "(relative)\n   n  moment:summation  displacement   shear:summation  "
                         "displacement   hub torque\n",
@@ -277,17 +279,18 @@ int main(int argc, char** argv) {
                 worstConsistency = std::max(worstConsistency, r.consistency / peakM);
                 std::printf("  %2d  %14.3e  %12.3e  %16.3e  %12.3e  %11.3e\n", n, ms, md, vs, vd,
                             ht);
-                j << "    {\"n\": " << n << ", \"moment_summation\": " << num(ms)
-                  << ", \"moment_displacement\": " << num(md) << ", \"shear_summation\": "
-                  << num(vs) << ", \"shear_displacement\": " << num(vd)
-                  << ", \"hub_torque\": " << num(ht)
-                  << ", \"displacement_vs_own_summation\": " << num(own)
-                  << ", \"peak_root_moment_Nm\": " << num(peakM)
-                  << ", \"peak_stress_Pa\": " << num(peakS)
-                  << ", \"root_consistency_Nm\": " << num(r.consistency)
-                  << ", \"wall_s\": " << num(r.wall) << "}" << (n == meshes.back() ? "\n" : ",\n");
+                rows.push_back({{"n", n},
+                                {"moment_summation", jsonNum(ms)},
+                                {"moment_displacement", jsonNum(md)},
+                                {"shear_summation", jsonNum(vs)},
+                                {"shear_displacement", jsonNum(vd)},
+                                {"hub_torque", jsonNum(ht)},
+                                {"displacement_vs_own_summation", jsonNum(own)},
+                                {"peak_root_moment_Nm", jsonNum(peakM)},
+                                {"peak_stress_Pa", jsonNum(peakS)},
+                                {"root_consistency_Nm", jsonNum(r.consistency)},
+                                {"wall_s", jsonNum(r.wall)}});
             }
-            j << "  ],\n";
         }
         std::printf("root reaction vs force summation at the root: max |tau_hub - (M_z + r_A "
                     "V_y)| / max |M_z| = %.1e\n",
@@ -301,12 +304,14 @@ int main(int argc, char** argv) {
                     nCost, 1e6 * c.rhs, 1e6 * c.summation, c.summation / c.rhs,
                     1e6 * c.displacement, c.displacement / c.rhs, 1e6 * c.rootReaction,
                     c.rootReaction / c.rhs, nCost + 1, 1e6 * c.maxStress, c.maxStress / c.rhs);
-        j << "  \"root_consistency_relative\": " << num(worstConsistency) << ",\n";
-        j << "  \"cost\": {\"n\": " << nCost << ", \"rhs_us\": " << num(1e6 * c.rhs)
-          << ", \"summation_us\": " << num(1e6 * c.summation)
-          << ", \"displacement_us\": " << num(1e6 * c.displacement)
-          << ", \"root_reaction_us\": " << num(1e6 * c.rootReaction)
-          << ", \"max_stress_us\": " << num(1e6 * c.maxStress) << "}\n}\n";
+        j["root_consistency_relative"] = jsonNum(worstConsistency);
+        j["cost"] = {{"n", nCost},
+                     {"rhs_us", jsonNum(1e6 * c.rhs)},
+                     {"summation_us", jsonNum(1e6 * c.summation)},
+                     {"displacement_us", jsonNum(1e6 * c.displacement)},
+                     {"root_reaction_us", jsonNum(1e6 * c.rootReaction)},
+                     {"max_stress_us", jsonNum(1e6 * c.maxStress)}};
+        validation::writeJson(out / "loads.json", j);
         return worstConsistency < 1e-9 ? 0 : 1;
     } catch (const std::exception& e) {
         std::cerr << "loads_validation: " << e.what() << "\n";

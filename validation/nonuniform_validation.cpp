@@ -20,23 +20,14 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 using namespace flexbeam;
-using flexbeam::validation::num;
+using flexbeam::validation::jsonNum;
+using flexbeam::validation::jsonNums;
+using Json = nlohmann::ordered_json;
 
 namespace {
-
-std::string list(const std::vector<double>& v) {
-    std::ostringstream os;
-    os << "[";
-    for (std::size_t i = 0; i < v.size(); ++i)
-        os << (i ? ", " : "") << num(v[i]);
-    os << "]";
-    return os.str();
-}
 
 std::vector<double> firstThree(const Eigen::VectorXd& w) {
     return {w[0], w[1], w[2]};
@@ -69,7 +60,7 @@ int main(int argc, char** argv) {
         }
         const std::filesystem::path out = cl.out;
         std::filesystem::create_directories(out);
-        std::ofstream j(out / "nonuniform.json");
+        Json j;
         int failures = 0;
         const std::vector<int> meshes =
             cl.full ? std::vector<int>{4, 8, 16, 32, 64} : std::vector<int>{4, 8, 16, 32};
@@ -81,7 +72,9 @@ int main(int argc, char** argv) {
         const std::vector<double> closed = stepped.reference();
         std::printf("A. stepped beam (step at L/2): rel. errors of modes 1-3 against the "
                     "closed-form frequency equation\n");
-        j << "{\n  \"stepped\": {\"reference\": " << list(closed) << ", \"meshes\": [\n";
+        Json& st = j["stepped"];
+        st["reference"] = jsonNums(closed);
+        Json& stMeshes = st["meshes"] = Json::array();
         double steppedWorst16 = 0;
         for (std::size_t i = 0; i < meshes.size(); ++i) {
             const int n = meshes[i];
@@ -90,14 +83,13 @@ int main(int argc, char** argv) {
                                .naturalFrequencies());
             const std::vector<double> e = relativeErrors(w, closed);
             std::printf("   n = %2d: %.2e %.2e %.2e\n", n, e[0], e[1], e[2]);
-            j << (i ? ",\n" : "") << "    {\"n\": " << n << ", \"omega\": " << list(w)
-              << ", \"error\": " << list(e) << "}";
+            stMeshes.push_back(
+                {{"n", n}, {"omega", jsonNums(w)}, {"error", jsonNums(e)}});
             if (n == 16)
                 steppedWorst16 = std::max(steppedWorst16, maxOf(e));
         }
-        j << "\n  ], \"spinning\": [\n";
+        Json& spinning = st["spinning"] = Json::array();
         // Spinning: flap and lag at lambda = 5, 10 against shooting, n = 16.
-        bool first = true;
         for (double lambda : {5.0, 10.0})
             for (bool flap : {true, false}) {
                 const reference::NonUniformCantilever r = stepped.shooting(flap, lambda);
@@ -110,18 +102,21 @@ int main(int argc, char** argv) {
                 steppedWorst16 = std::max(steppedWorst16, maxOf(e));
                 std::printf("   spinning lambda = %4.1f %s, n = 16: %.2e %.2e %.2e\n",
                             lambda, flap ? "flap" : "lag ", e[0], e[1], e[2]);
-                j << (first ? "" : ",\n") << "    {\"lambda\": " << lambda
-                  << ", \"family\": \"" << (flap ? "flap" : "lag")
-                  << "\", \"n\": 16, \"reference\": " << list(ref)
-                  << ", \"omega\": " << list(w) << ", \"error\": " << list(e) << "}";
-                first = false;
+                spinning.push_back({{"lambda", jsonNum(lambda)},
+                                    {"family", flap ? "flap" : "lag"},
+                                    {"n", 16},
+                                    {"reference", jsonNums(ref)},
+                                    {"omega", jsonNums(w)},
+                                    {"error", jsonNums(e)}});
             }
         // The step inside an element, and a mesh that follows the table.
         test::SteppedCase inside = stepped;
         inside.a = 0.53;
         const std::vector<double> refInside = inside.reference();
-        j << "\n  ], \"inside\": {\"a\": " << inside.a
-          << ", \"reference\": " << list(refInside) << ", \"meshes\": [\n";
+        Json& in = st["inside"];
+        in["a"] = jsonNum(inside.a);
+        in["reference"] = jsonNums(refInside);
+        Json& inMeshes = in["meshes"] = Json::array();
         std::printf(
             "   the step at 0.53 L, mode 1: inside an element / on a graded mesh\n");
         for (std::size_t i = 0; i < meshes.size(); ++i) {
@@ -136,11 +131,11 @@ int main(int argc, char** argv) {
                 firstThree(BeamModel(inside.profile(), o).naturalFrequencies()),
                 refInside);
             std::printf("   n = %2d: %.2e / %.2e\n", n, a[0], g[0]);
-            j << (i ? ",\n" : "") << "    {\"n\": " << n
-              << ", \"error_inside\": " << list(a) << ", \"error_graded\": " << list(g)
-              << "}";
+            inMeshes.push_back({{"n", n},
+                                {"error_inside", jsonNums(a)},
+                                {"error_graded", jsonNums(g)}});
         }
-        j << "\n  ]}, \"max_rel_error_n16\": " << num(steppedWorst16) << "},\n";
+        st["max_rel_error_n16"] = jsonNum(steppedWorst16);
         std::printf("   worst at n = 16 (modes 1-3, still and spinning): %.2e\n",
                     steppedWorst16);
 
@@ -150,8 +145,10 @@ int main(int argc, char** argv) {
                     "modes 1-3\n",
                     taper.c);
         const double P = 1.0, exactTip = taper.tipDeflection(P);
-        j << "  \"tapered\": {\"c\": " << taper.c
-          << ", \"static\": {\"exact\": " << num(exactTip) << ", \"meshes\": [\n";
+        Json& tp = j["tapered"];
+        tp["c"] = jsonNum(taper.c);
+        tp["static"]["exact"] = jsonNum(exactTip);
+        Json& tpMeshes = tp["static"]["meshes"] = Json::array();
         for (std::size_t i = 0; i < meshes.size(); ++i) {
             const int n = meshes[i];
             const BeamModel m(taper.profile(), test::beamOptions(taper.L, n));
@@ -161,12 +158,11 @@ int main(int argc, char** argv) {
             const double w = BandCholesky(m.stiffness()).solve(f)[tip];
             std::printf("   static n = %2d: rel. error %.2e\n", n,
                         std::abs(w / exactTip - 1));
-            j << (i ? ",\n" : "") << "      {\"n\": " << n << ", \"tip\": " << num(w)
-              << ", \"error\": " << num(std::abs(w / exactTip - 1)) << "}";
+            tpMeshes.push_back({{"n", n}, {"tip", jsonNum(w)},
+                                {"error", jsonNum(std::abs(w / exactTip - 1))}});
         }
-        j << "\n    ]},\n    \"frequencies\": [\n";
+        Json& tpFreq = tp["frequencies"] = Json::array();
         double taperWorst16 = 0;
-        first = true;
         for (double lambda : lambdas)
             for (bool flap : {true, false}) {
                 const reference::NonUniformCantilever r = taper.shooting(flap, lambda);
@@ -187,16 +183,18 @@ int main(int argc, char** argv) {
                             lambda, flap ? "flap" : "lag ", e[0], e[1], e[2],
                             yardstick[0], yardstick[1], yardstick[2]);
                     }
-                    j << (first ? "" : ",\n") << "      {\"lambda\": " << lambda
-                      << ", \"family\": \"" << (flap ? "flap" : "lag")
-                      << "\", \"n\": " << n << ", \"reference\": " << list(ref)
-                      << ", \"omega\": " << list(w) << ", \"error\": " << list(e)
-                      << ", \"uniform_error_n16\": "
-                      << list({yardstick[0], yardstick[1], yardstick[2]}) << "}";
-                    first = false;
+                    tpFreq.push_back(
+                        {{"lambda", jsonNum(lambda)},
+                         {"family", flap ? "flap" : "lag"},
+                         {"n", n},
+                         {"reference", jsonNums(ref)},
+                         {"omega", jsonNums(w)},
+                         {"error", jsonNums(e)},
+                         {"uniform_error_n16",
+                          jsonNums({yardstick[0], yardstick[1], yardstick[2]})}});
                 }
             }
-        j << "\n    ], \"max_rel_error_n16\": " << num(taperWorst16) << "},\n";
+        tp["max_rel_error_n16"] = jsonNum(taperWorst16);
         std::printf("   worst at n = 16 (modes 1-3, still and spinning): %.2e\n",
                     taperWorst16);
 
@@ -204,7 +202,9 @@ int main(int argc, char** argv) {
         // its first three flap and lag frequencies at rest.
         const SectionProfile blade =
             SectionProfile::fromCsv(FLEXBEAM_SOURCE_DIR "/examples/data/blade.csv");
-        j << "  \"blade\": {\"file\": \"examples/data/blade.csv\", \"meshes\": [\n";
+        Json& bl = j["blade"];
+        bl["file"] = "examples/data/blade.csv";
+        Json& blMeshes = bl["meshes"] = Json::array();
         std::printf(
             "C. example blade (examples/data/blade.csv): flap / lag modes 1-3, rad/s\n");
         for (std::size_t i = 0; i < meshes.size(); ++i) {
@@ -219,10 +219,9 @@ int main(int argc, char** argv) {
                                           test::spinningFrequencies(m, 0, 0, false));
             std::printf("   n = %2d: %.4f %.4f %.4f / %.4f %.4f %.4f\n", n, flap[0],
                         flap[1], flap[2], lag[0], lag[1], lag[2]);
-            j << (i ? ",\n" : "") << "    {\"n\": " << n << ", \"flap\": " << list(flap)
-              << ", \"lag\": " << list(lag) << "}";
+            blMeshes.push_back(
+                {{"n", n}, {"flap", jsonNums(flap)}, {"lag", jsonNums(lag)}});
         }
-        j << "\n  ]},\n";
 
         // Tolerances: at n = 16 the uniform beam's own error is
         // yard = (1.3e-7, 5.1e-6, 4.0e-5) for modes 1-3; a non-uniform beam
@@ -235,8 +234,9 @@ int main(int argc, char** argv) {
                 limit);
             ++failures;
         }
-        j << "  \"tolerance\": " << num(limit) << ", \"failures\": " << failures
-          << "\n}\n";
+        j["tolerance"] = jsonNum(limit);
+        j["failures"] = failures;
+        validation::writeJson(out / "nonuniform.json", j);
         std::printf("nonuniform: %d check(s) failed\n", failures);
         return failures ? 1 : 0;
     } catch (const std::exception& e) {

@@ -302,139 +302,126 @@ int main(int argc, char** argv) {
         auto residualFrequency = [&](const Series& s) {
             return spectralPeak(amplitudeSpectrum(s.t, s.tip, 0.15, 100, 0.05), 2, 100).first;
         };
-        std::ostringstream modalJson;
-        modalJson.precision(6);
-        modalJson << "  \"modal\": {";
+        using Json = nlohmann::ordered_json;
+        Json modal, modal2;
         for (int k : {1, 2, 3, 5}) {
             const RunResult& r = results.at("ex1_modal_k" + std::to_string(k));
-            modalJson << "\"k" << k << "\": {\"f_hz\": " << num(residualFrequency(r.series))
-                      << ", \"tip_rms_error_m\": "
-                      << num(rmsTipError(r.series, results.at(feKey1).series))
-                      << ", \"wall_s\": " << num(r.wallSeconds) << ", \"steps\": " << r.steps
-                      << "}, ";
+            Json& m = modal["k" + std::to_string(k)];
+            m["f_hz"] = jsonNum(residualFrequency(r.series));
+            m["tip_rms_error_m"] = jsonNum(rmsTipError(r.series, results.at(feKey1).series));
+            m["wall_s"] = jsonNum(r.wallSeconds);
+            m["steps"] = r.steps;
         }
         const HubBeamRun ex1Beam = example1(0.015, DeformationModel::CCM, headline);
         const double clamped1 =
             flexbeam::BeamModel(ex1Beam.section, ex1Beam.options).naturalFrequencies()[0] /
             (2 * M_PI);
-        modalJson << "\"fem\": {\"f_hz\": " << num(residualFrequency(results.at(feKey1).series))
-                  << ", \"clamped_f1_hz\": " << num(clamped1) << ", \"n\": " << headline << ", \"wall_s\": "
-                  << num(results.at(feKey1).wallSeconds) << ", \"steps\": "
-                  << results.at(feKey1).steps << "}},\n  \"modal_example2\": {";
+        {
+            Json& m = modal["fem"];
+            m["f_hz"] = jsonNum(residualFrequency(results.at(feKey1).series));
+            m["clamped_f1_hz"] = jsonNum(clamped1);
+            m["n"] = headline;
+            m["wall_s"] = jsonNum(results.at(feKey1).wallSeconds);
+            m["steps"] = results.at(feKey1).steps;
+        }
         for (const char* basis : {"modal", "modalspin"}) {
-            modalJson << "\"" << (std::string(basis) == "modal" ? "nonrotating" : "spinning")
-                      << "\": {";
+            Json& b = modal2[std::string(basis) == "modal" ? "nonrotating" : "spinning"];
             for (int k : {1, 2, 3, 5, 8}) {
                 const RunResult& r = results.at(std::string("ex2_") + basis + "_k" + std::to_string(k));
-                modalJson << "\"k" << k << "\": {\"tip_rms_error_m\": "
-                          << num(rmsTipError(r.series, results.at(feKey2).series))
-                          << ", \"wall_s\": " << num(r.wallSeconds) << ", \"steps\": " << r.steps
-                          << "}" << (k == 8 ? "" : ", ");
+                Json& m = b["k" + std::to_string(k)];
+                m["tip_rms_error_m"] = jsonNum(rmsTipError(r.series, results.at(feKey2).series));
+                m["wall_s"] = jsonNum(r.wallSeconds);
+                m["steps"] = r.steps;
             }
-            modalJson << "}, ";
         }
-        modalJson << "\"fem\": {\"n\": " << headline << ", \"wall_s\": "
-                  << num(results.at(feKey2).wallSeconds) << ", \"steps\": "
-                  << results.at(feKey2).steps << "}}";
+        {
+            Json& m = modal2["fem"];
+            m["n"] = headline;
+            m["wall_s"] = jsonNum(results.at(feKey2).wallSeconds);
+            m["steps"] = results.at(feKey2).steps;
+        }
 
         // summary.json
         {
-            std::ofstream j(out / "summary.json");
             const Ex2 &cd = ex2["ccm_damped"][headline], &cu = ex2["ccm_undamped"][headline],
                       &td = ex2["tlm_damped"][headline], &tu = ex2["tlm_undamped"][headline];
-            j << "{\n  \"mesh_elements\": " << headline << ",\n  \"example2\": {\n";
-            j << "    \"clamped_f1_hz\": " << num(clamped[headline]) << ",\n";
-            j << "    \"ccm_damped\": {\"f1_hz\": " << num(cd.f1) << ", \"max_abs_tip_m\": "
-              << num(cd.maxTip) << ", \"f3_hz\": " << num(cd.f3) << ", \"a3_over_a1\": "
-              << num(cd.a3 / cd.a1) << "},\n";
-            j << "    \"ccm_undamped\": {\"f1_hz\": " << num(cu.f1) << ", \"max_abs_tip_m\": "
-              << num(cu.maxTip) << "},\n";
-            j << "    \"tlm_damped\": {\"f1_hz\": " << num(td.f1) << ", \"max_abs_tip_m\": "
-              << num(td.maxTip) << "},\n";
+            Json j;
+            j["mesh_elements"] = headline;
+            Json& e2 = j["example2"];
+            e2["clamped_f1_hz"] = jsonNum(clamped[headline]);
+            e2["ccm_damped"] = {{"f1_hz", jsonNum(cd.f1)}, {"max_abs_tip_m", jsonNum(cd.maxTip)},
+                                {"f3_hz", jsonNum(cd.f3)}, {"a3_over_a1", jsonNum(cd.a3 / cd.a1)}};
+            e2["ccm_undamped"] = {{"f1_hz", jsonNum(cu.f1)}, {"max_abs_tip_m", jsonNum(cu.maxTip)}};
+            e2["tlm_damped"] = {{"f1_hz", jsonNum(td.f1)}, {"max_abs_tip_m", jsonNum(td.maxTip)}};
             if (results.count("ex2_tlm_damped_axial_n4"))
-                j << "    \"tlm_damped_axial_dofs_n4\": {\"max_abs_tip_m\": "
-                  << num(maxAbs(results.at("ex2_tlm_damped_axial_n4").series.tip)) << "},\n";
-            j << "    \"tlm_undamped\": {\"bounded\": " << (tu.bounded ? "true" : "false")
-              << ", \"max_abs_tip_m\": " << num(tu.maxTip)
-              << ", \"diverged_at_s\": " << num(tu.divergedAt) << "},\n";
-            j << "    \"convergence\": {";
-            bool first = true;
+                e2["tlm_damped_axial_dofs_n4"]["max_abs_tip_m"] =
+                    jsonNum(maxAbs(results.at("ex2_tlm_damped_axial_n4").series.tip));
+            e2["tlm_undamped"] = {{"bounded", tu.bounded}, {"max_abs_tip_m", jsonNum(tu.maxTip)},
+                                  {"diverged_at_s", jsonNum(tu.divergedAt)}};
+            Json& conv = e2["convergence"];
             for (const auto& [c, byN] : ex2) {
-                j << (first ? "" : ",") << "\n      \"" << c << "\": {";
-                first = false;
-                bool f2 = true;
-                for (const auto& [n, e] : byN) {
-                    j << (f2 ? "" : ", ") << "\"n" << n << "\": {\"f1_hz\": " << num(e.f1)
-                      << ", \"f1_zero_crossing_hz\": " << num(e.f1zc) << ", \"max_abs_tip_m\": "
-                      << num(e.maxTip) << ", \"f3_hz\": " << num(e.f3) << ", \"bounded\": "
-                      << (e.bounded ? "true" : "false") << ", \"diverged_at_s\": "
-                      << num(e.divergedAt) << ", \"min_hub_rate_rad_s\": " << num(e.minRate)
-                      << ", \"max_hub_rate_rad_s\": " << num(e.maxRate) << "}";
-                    f2 = false;
-                }
-                j << "}";
+                Json& byMesh = conv[c] = Json::object();
+                for (const auto& [n, e] : byN)
+                    byMesh["n" + std::to_string(n)] = {
+                        {"f1_hz", jsonNum(e.f1)},
+                        {"f1_zero_crossing_hz", jsonNum(e.f1zc)},
+                        {"max_abs_tip_m", jsonNum(e.maxTip)},
+                        {"f3_hz", jsonNum(e.f3)},
+                        {"bounded", e.bounded},
+                        {"diverged_at_s", jsonNum(e.divergedAt)},
+                        {"min_hub_rate_rad_s", jsonNum(e.minRate)},
+                        {"max_hub_rate_rad_s", jsonNum(e.maxRate)}};
             }
-            j << ",\n      \"clamped_f1_hz\": {";
-            bool f3 = true;
-            for (const auto& [n, f] : clamped) {
-                j << (f3 ? "" : ", ") << "\"n" << n << "\": " << num(f);
-                f3 = false;
-            }
-            j << "}\n    }\n  },\n  \"example1\": {\n";
-            bool fm = true;
+            Json& cl = conv["clamped_f1_hz"] = Json::object();
+            for (const auto& [n, f] : clamped) cl["n" + std::to_string(n)] = jsonNum(f);
+            Json& e1 = j["example1"];
             for (const char* mt : {"mt0", "mt0.015"}) {
-                j << (fm ? "" : ",\n") << "    \"" << mt << "\": {";
-                fm = false;
-                bool fmod = true;
+                Json& byMass = e1[mt];
                 for (const char* m : {"ccm", "tlm"}) {
                     const Ex1& e = ex1[std::string(mt) + "/" + m][headline];
-                    j << (fmod ? "" : ", ") << "\"" << m << "\": {\"tip_min_m\": " << num(e.tipMin)
-                      << ", \"tip_max_m\": " << num(e.tipMax) << ", \"peak_hub_rate_rad_s\": "
-                      << num(e.peakRate) << ", \"residual_f_hz\": " << num(e.fResidual)
-                      << ", \"max_abs_tip_first_0.5s_m\": " << num(e.tipMaxFirstPulse)
-                      << ", \"convergence\": {";
-                    fmod = false;
-                    bool fn = true;
-                    for (const auto& [n, en] : ex1[std::string(mt) + "/" + m]) {
-                        j << (fn ? "" : ", ") << "\"n" << n << "\": {\"tip_min_m\": "
-                          << num(en.tipMin) << ", \"tip_max_m\": " << num(en.tipMax)
-                          << ", \"peak_hub_rate_rad_s\": " << num(en.peakRate)
-                          << ", \"residual_f_hz\": " << num(en.fResidual) << "}";
-                        fn = false;
-                    }
-                    j << "}}";
+                    Json& me = byMass[m];
+                    me["tip_min_m"] = jsonNum(e.tipMin);
+                    me["tip_max_m"] = jsonNum(e.tipMax);
+                    me["peak_hub_rate_rad_s"] = jsonNum(e.peakRate);
+                    me["residual_f_hz"] = jsonNum(e.fResidual);
+                    me["max_abs_tip_first_0.5s_m"] = jsonNum(e.tipMaxFirstPulse);
+                    Json& mc = me["convergence"] = Json::object();
+                    for (const auto& [n, en] : ex1[std::string(mt) + "/" + m])
+                        mc["n" + std::to_string(n)] = {
+                            {"tip_min_m", jsonNum(en.tipMin)},
+                            {"tip_max_m", jsonNum(en.tipMax)},
+                            {"peak_hub_rate_rad_s", jsonNum(en.peakRate)},
+                            {"residual_f_hz", jsonNum(en.fResidual)}};
                 }
-                j << ", \"ccm_tlm_max_tip_difference_relative\": " << num(ex1Diff[mt]) << "}";
+                byMass["ccm_tlm_max_tip_difference_relative"] = jsonNum(ex1Diff[mt]);
             }
-            j << "\n  },\n" << modalJson.str() << "\n}\n";
+            j["modal"] = std::move(modal);
+            j["modal_example2"] = std::move(modal2);
+            writeJson(out / "summary.json", j);
         }
         // runinfo.json: how the numbers were obtained.
         {
-            std::ofstream j(out / "runinfo.json");
-            j << "{\"integrator\": \"RungeKuttaMerson\", \"accuracy_example1\": 1e-6, "
-                 "\"accuracy_example2\": 1e-5, \"interpolation\": false, "
-                 "\"example1_duration_s\": 1.0, \"example1_dt_out_s\": 0.001, "
-                 "\"example2_duration_s\": "
-              << duration2
-              << ", \"example2_dt_out_s\": 0.01, \"spectrum\": \"Hann window, mean removed, "
-                 "direct DFT on a 0.002 Hz grid, parabolic peak refinement\", "
-                 "\"headline_mesh\": "
-              << headline << ", \"meshes\": [";
-            for (std::size_t i = 0; i < meshes.size(); ++i) j << (i ? ", " : "") << meshes[i];
-            j << "], \"quick_substitute_modes\": " << kQuickModes
-              << ", \"quick_reduced_modes\": " << (full ? 0 : kQuickModes)
-              << ", \"quick_reduced_runs\": [";
-            {
-                bool firstKey = true;
-                for (const Job& job : jobs)
-                    if (!full && job.run.options.modal.enabled &&
-                        job.run.options.numElements == headline &&
-                        job.key.find("modal") == std::string::npos) {
-                        j << (firstKey ? "" : ", ") << "\"" << job.key << "\"";
-                        firstKey = false;
-                    }
-            }
-            j << "]";
+            Json j;
+            j["integrator"] = "RungeKuttaMerson";
+            j["accuracy_example1"] = 1e-6;
+            j["accuracy_example2"] = 1e-5;
+            j["interpolation"] = false;
+            j["example1_duration_s"] = 1.0;
+            j["example1_dt_out_s"] = 0.001;
+            j["example2_duration_s"] = jsonNum(duration2);
+            j["example2_dt_out_s"] = 0.01;
+            j["spectrum"] = "Hann window, mean removed, direct DFT on a 0.002 Hz grid, parabolic "
+                            "peak refinement";
+            j["headline_mesh"] = headline;
+            j["meshes"] = meshes;
+            j["quick_substitute_modes"] = kQuickModes;
+            j["quick_reduced_modes"] = full ? 0 : kQuickModes;
+            Json& reducedRuns = j["quick_reduced_runs"] = Json::array();
+            for (const Job& job : jobs)
+                if (!full && job.run.options.modal.enabled &&
+                    job.run.options.numElements == headline &&
+                    job.key.find("modal") == std::string::npos)
+                    reducedRuns.push_back(job.key);
             // The full set measures what the quick set's substitution changes:
             // RMS of the tip-history difference over the FE run's amplitude.
             if (!substitutions.empty()) {
@@ -447,17 +434,17 @@ int main(int argc, char** argv) {
                     for (std::size_t i = 0; i < m; ++i) s += (a[i] - b[i]) * (a[i] - b[i]);
                     worst = std::max(worst, std::sqrt(s / double(m)) / maxAbs(a));
                 }
-                j << ", \"quick_substitution_max_rel_rms\": " << num(worst);
+                j["quick_substitution_max_rel_rms"] = jsonNum(worst);
                 std::printf("quick set substitution (n = %d reduced to %d modes): tip history "
                             "differs from the FE run by at most %.2e of its amplitude (RMS)\n",
                             headline, kQuickModes, worst);
             }
-            j << ", \"wall_seconds\": " << num(wallTotal) << ", \"threads\": " << threads
-              << ", \"tlm_undamped_message\": \"";
-            const std::string msg =
-                results.at("ex2_tlm_undamped_n" + std::to_string(headline)).message;
-            for (char c : msg) j << (c == '"' ? '\'' : c);
-            j << "\"}\n";
+            j["wall_seconds"] = jsonNum(wallTotal);
+            j["threads"] = threads;
+            std::string msg = results.at("ex2_tlm_undamped_n" + std::to_string(headline)).message;
+            std::replace(msg.begin(), msg.end(), '"', '\''); // ' for ", as the file always had it
+            j["tlm_undamped_message"] = msg;
+            writeJson(out / "runinfo.json", j);
         }
 
         // Checks against the paper, tolerances fixed before looking at results:

@@ -21,7 +21,6 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <mutex>
@@ -41,10 +40,11 @@ struct Job {
 };
 
 
-std::string quoted(const std::string& s) {
-    std::string r = "\"";
-    for (char c : s) r += (c == '"' || c == '\\') ? '\'' : (c >= 0 && c < 0x20) ? ' ' : c;
-    return r + "\"";
+// A text as performance_runs.json has always carried it: double quotes and
+// backslashes as single quotes, control characters as spaces.
+std::string plain(std::string s) {
+    for (char& c : s) c = (c == '"' || c == '\\') ? '\'' : (c >= 0 && c < 0x20) ? ' ' : c;
+    return s;
 }
 
 
@@ -616,52 +616,59 @@ int main(int argc, char** argv) {
         std::map<std::string, const RunResult*> refs;
         for (std::size_t j = 0; j < jobs.size(); ++j)
             if (jobs[j].group.rfind("reference_", 0) == 0) refs[jobs[j].group] = &results[j];
-        std::ofstream js(out / "performance_runs.json");
-        js << "{\"reference\": {\"n\": " << refN << ", \"accuracy\": " << num(refAccuracy)
-           << ", \"modes\": " << refModes << ", \"integrator\": \"RungeKuttaMerson\"}, \"omega1_rad_s\": " << num(w1)
-           << ", \"histories\": {\"case\": \"example4.2, 20 s, 2000 samples, each alone after the pool, medians of 7 alternating runs\", \"best_1pct_variant\": " << quoted(best1) << ", \"runs\": [";
-        for (std::size_t i = 0; i < histories.size(); ++i)
-            js << (i ? ", " : "") << "{\"what\": " << quoted(histories[i].what)
-               << ", \"recorder_wall_s\": " << num(histories[i].recorder)
-               << ", \"recorder_steps\": " << histories[i].recorderSteps
-               << ", \"stepto_wall_s\": " << num(histories[i].stepTo)
-               << ", \"stepto_steps\": " << histories[i].stepToSteps << "}";
-        js << "]}"
-           << ", \"runs\": [\n";
+        using Json = nlohmann::ordered_json;
+        Json js;
+        js["reference"] = {{"n", refN}, {"accuracy", jsonNum(refAccuracy)}, {"modes", refModes},
+                           {"integrator", "RungeKuttaMerson"}};
+        js["omega1_rad_s"] = jsonNum(w1);
+        Json& hist = js["histories"];
+        hist["case"] = "example4.2, 20 s, 2000 samples, each alone after the pool, medians of 7 "
+                       "alternating runs";
+        hist["best_1pct_variant"] = plain(best1);
+        Json& histRuns = hist["runs"] = Json::array();
+        for (const SideBySide& h : histories)
+            histRuns.push_back({{"what", plain(h.what)},
+                                {"recorder_wall_s", jsonNum(h.recorder)},
+                                {"recorder_steps", h.recorderSteps},
+                                {"stepto_wall_s", jsonNum(h.stepTo)},
+                                {"stepto_steps", h.stepToSteps}});
+        Json& runs = js["runs"] = Json::array();
         for (std::size_t j = 0; j < jobs.size(); ++j) {
             const Job& job = jobs[j];
             const RunResult& r = results[j];
-            js << (j ? ",\n" : "") << "  {\"group\": " << quoted(job.group)
-               << ", \"key\": " << quoted(job.key) << ", \"wall_s\": " << num(r.wallSeconds)
-               << ", \"steps\": " << r.steps << ", \"end_time_s\": "
-               << num(r.series.t.empty() ? NAN : r.series.t.back())
-               << ", \"duration_s\": " << num(job.run.duration)
-               << ", \"failed\": " << (r.failed ? "true" : "false")
-               << ", \"diverged\": " << (r.diverged ? "true" : "false")
-               << ", \"message\": " << quoted(r.message)
-               << ", \"max_abs_tip_m\": " << num(maxAbs(r.series.tip));
-            for (const auto& [k, v] : job.tags) js << ", " << quoted(k) << ": " << quoted(v);
+            Json run;
+            run["group"] = plain(job.group);
+            run["key"] = plain(job.key);
+            run["wall_s"] = jsonNum(r.wallSeconds);
+            run["steps"] = r.steps;
+            run["end_time_s"] = jsonNum(r.series.t.empty() ? NAN : r.series.t.back());
+            run["duration_s"] = jsonNum(job.run.duration);
+            run["failed"] = r.failed;
+            run["diverged"] = r.diverged;
+            run["message"] = plain(r.message);
+            run["max_abs_tip_m"] = jsonNum(maxAbs(r.series.tip));
+            for (const auto& [k, v] : job.tags) run[plain(k)] = plain(v);
             if (job.group.rfind("frontier_ex", 0) == 0 || job.group.rfind("before_ex", 0) == 0) {
                 const RunResult* ref = refs.at("reference_ex" + job.group.substr(job.group.size() - 1));
-                js << ", \"rms_error_m\": "
-                   << num(r.failed || r.diverged ? NAN : rmsTipError(r.series, ref->series));
+                run["rms_error_m"] =
+                    jsonNum(r.failed || r.diverged ? NAN : rmsTipError(r.series, ref->series));
             }
             if (job.group == "stiffdamp") {
                 const RunResult* ref = refs.at("reference_stiffdamp_" + job.tags.at("model_name"));
-                js << ", \"rms_error_m\": "
-                   << num(r.failed || r.diverged || ref->failed ? NAN
-                                                               : rmsTipError(r.series, ref->series));
+                run["rms_error_m"] =
+                    jsonNum(r.failed || r.diverged || ref->failed ? NAN
+                                                                  : rmsTipError(r.series, ref->series));
             }
             if (!r.series.energy.empty()) {
                 const double E0 = r.series.energy.front();
                 double maxDrift = 0;
                 for (double e : r.series.energy) maxDrift = std::max(maxDrift, std::abs(e - E0));
-                js << ", \"rel_drift\": " << num(std::abs(r.series.energy.back() - E0) / E0)
-                   << ", \"max_rel_drift\": " << num(maxDrift / E0);
+                run["rel_drift"] = jsonNum(std::abs(r.series.energy.back() - E0) / E0);
+                run["max_rel_drift"] = jsonNum(maxDrift / E0);
             }
-            js << "}";
+            runs.push_back(std::move(run));
         }
-        js << "\n]}\n";
+        writeJson(out / "performance_runs.json", js);
         std::printf("wrote %s\n", (out / "performance_runs.json").string().c_str());
         return 0;
     } catch (const std::exception& e) {

@@ -2,9 +2,14 @@
 
 #include "harness/Parallel.h"
 
+#include <nlohmann/json.hpp>
+
+#include <cmath>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 namespace flexbeam::validation {
@@ -17,41 +22,75 @@ std::string hex(std::uint64_t v) {
     return os.str();
 }
 
+using Json = nlohmann::ordered_json;
+
+// A double exactly (nlohmann writes the shortest text that reads back as the
+// same double), or "NaN", "Infinity", "-Infinity", which JSON has no number for.
+Json exact(double v) {
+    if (std::isnan(v)) return "NaN";
+    if (std::isinf(v)) return v > 0 ? "Infinity" : "-Infinity";
+    return v;
+}
+double fromExact(const Json& v) {
+    if (v.is_number()) return v.get<double>();
+    const std::string& s = v.get_ref<const std::string&>(); // throws if not a string
+    if (s == "NaN") return std::numeric_limits<double>::quiet_NaN();
+    if (s == "Infinity") return std::numeric_limits<double>::infinity();
+    if (s == "-Infinity") return -std::numeric_limits<double>::infinity();
+    throw std::runtime_error("not a number");
+}
+
+const char* const kSeries[] = {"t", "tip", "rate", "energy"};
+
+// The cached result of the run `id`, if file holds it. Anything else (no
+// file, another run, a file of an older format, a damaged one) is a miss.
 bool load(const std::filesystem::path& file, const std::string& id, RunResult& out) {
     std::ifstream f(file);
-    std::string line;
-    if (!f || !std::getline(f, line) || line != id) return false;
-    std::size_t n = 0;
-    if (!(f >> out.key >> out.diverged >> out.failed >> out.wallSeconds >> out.steps >> n))
+    if (!f) return false;
+    try {
+        const Json doc = Json::parse(f);
+        if (!doc.is_object() || doc.at("id").get<std::string>() != id) return false;
+        RunResult r;
+        r.key = doc.at("key").get<std::string>();
+        r.diverged = doc.at("diverged").get<bool>();
+        r.failed = doc.at("failed").get<bool>();
+        r.wallSeconds = fromExact(doc.at("wall_s"));
+        r.steps = doc.at("steps").get<long>();
+        r.message = doc.at("message").get<std::string>();
+        Series& s = r.series;
+        std::vector<double>* v[] = {&s.t, &s.tip, &s.rate, &s.energy};
+        for (int i = 0; i < 4; ++i)
+            for (const Json& x : doc.at("series").at(kSeries[i]).get_ref<const Json::array_t&>())
+                v[i]->push_back(fromExact(x));
+        out = std::move(r);
+        return true;
+    } catch (const std::exception&) { // not JSON, or not a cache file of this format
         return false;
-    std::getline(f, line);
-    std::getline(f, out.message);
-    Series& s = out.series;
-    for (std::vector<double>* v : {&s.t, &s.tip, &s.rate, &s.energy}) {
-        std::size_t m = 0;
-        if (!(f >> m)) return false;
-        v->resize(m);
-        for (double& x : *v)
-            if (!(f >> x)) return false;
     }
-    return true;
 }
 void store(const std::filesystem::path& file, const std::string& id,
                   const RunResult& r) {
     const std::filesystem::path tmp = file.string() + ".tmp" +
         std::to_string(std::hash<std::thread::id>()(std::this_thread::get_id()));
+    Json doc;
+    doc["id"] = id;
+    doc["key"] = r.key;
+    doc["diverged"] = r.diverged;
+    doc["failed"] = r.failed;
+    doc["wall_s"] = exact(r.wallSeconds);
+    doc["steps"] = r.steps;
+    doc["message"] = r.message;
+    Json& series = doc["series"];
+    const std::vector<double>* v[] = {&r.series.t, &r.series.tip, &r.series.rate,
+                                      &r.series.energy};
+    for (int i = 0; i < 4; ++i) {
+        Json a = Json::array();
+        for (double x : *v[i]) a.push_back(exact(x));
+        series[kSeries[i]] = std::move(a);
+    }
     {
         std::ofstream f(tmp);
-        f.precision(17);
-        f << id << "\n" << r.key << " " << r.diverged << " " << r.failed << " "
-          << r.wallSeconds << " " << r.steps << " " << r.series.t.size() << "\n"
-          << r.message << "\n";
-        for (const std::vector<double>* v :
-             {&r.series.t, &r.series.tip, &r.series.rate, &r.series.energy}) {
-            f << v->size();
-            for (double x : *v) f << " " << x;
-            f << "\n";
-        }
+        f << doc.dump(-1, ' ', false, Json::error_handler_t::replace) << "\n";
     }
     std::filesystem::rename(tmp, file);
 }

@@ -2,8 +2,10 @@
 #define FLEXBEAM_VALIDATION_RUN_CACHE_H
 // Results of simulate() cached in a directory (in the build folder), keyed by
 // the run's key, every input of the run (describe()) and the executable's
-// digest. Wall times in a cached result are those of the run that computed
-// it. A run with its own channels (HubBeamRun::channels) is never cached.
+// digest, one JSON file per run (its doubles exactly; a file that is not one
+// of these, such as one of the older text format, is a miss). Wall times in a
+// cached result are those of the run that computed it. A run with its own
+// channels (HubBeamRun::channels) is never cached.
 
 #include "harness/HubBeamRun.h"
 

@@ -3,6 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
@@ -100,13 +104,34 @@ double rmsTipError(const Series& a, const Series& ref) {
     return used ? std::sqrt(s2 / double(used)) : NAN;
 }
 
-// A number for JSON: 6 significant digits, null if not finite.
+// A number as text: 6 significant digits, "null" if not finite.
 std::string num(double v) {
     if (!std::isfinite(v)) return "null";
     std::ostringstream os;
     os.precision(6);
     os << v;
     return os.str();
+}
+
+// A number for the JSON outputs: the %.*g text read back (an integer if the
+// text has neither a point nor an exponent), null if not finite.
+nlohmann::ordered_json jsonNum(double v, int digits) {
+    if (!std::isfinite(v)) return nullptr;
+    char text[64];
+    std::snprintf(text, sizeof text, "%.*g", digits, v);
+    if (std::strpbrk(text, ".eE") == nullptr) return std::strtoll(text, nullptr, 10);
+    return std::strtod(text, nullptr);
+}
+
+nlohmann::ordered_json jsonNums(const std::vector<double>& v, int digits) {
+    nlohmann::ordered_json a = nlohmann::ordered_json::array();
+    for (double x : v) a.push_back(jsonNum(x, digits));
+    return a;
+}
+
+void writeJson(const std::filesystem::path& file, const nlohmann::ordered_json& doc) {
+    std::ofstream f(file);
+    f << doc.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
 }
 
 double maxAbs(const std::vector<double>& v) {

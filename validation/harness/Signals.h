@@ -3,6 +3,9 @@
 // Time series and their analysis: spectra, peaks, zero crossings, RMS
 // differences, numbers for JSON.
 
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
 #include <string>
 #include <utility>
 #include <vector>
@@ -33,8 +36,19 @@ double zeroCrossingFrequency(const Series& s, double t0);
 // samples at the same time count (a series that ends early, or one with an
 // extra sample, is not compared out of step).
 double rmsTipError(const Series& a, const Series& ref);
-// A number for JSON: 6 significant digits, null if not finite.
+// A number as text (run keys, tags, messages): 6 significant digits
+// (printf's %.6g), "null" if not finite.
 std::string num(double v);
+// A number for the JSON outputs: v rounded to `digits` significant digits,
+// as the text of printf's %.*g read back (nlohmann then writes the same
+// digits), an integer when that text is one ("20", "-3", as a JSON reader
+// reads it), null if v is not finite.
+nlohmann::ordered_json jsonNum(double v, int digits = 6);
+// The numbers of v so rounded, as a JSON array.
+nlohmann::ordered_json jsonNums(const std::vector<double>& v, int digits = 6);
+// Writes doc to file, indented (a byte that is not UTF-8 in a string is
+// written as U+FFFD rather than refused).
+void writeJson(const std::filesystem::path& file, const nlohmann::ordered_json& doc);
 double maxAbs(const std::vector<double>& v);
 
 } // namespace flexbeam::validation
