@@ -49,3 +49,9 @@ add_executable(nonuniform_validation nonuniform_validation.cpp)
 target_include_directories(nonuniform_validation PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_compile_definitions(nonuniform_validation PRIVATE FLEXBEAM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(nonuniform_validation PRIVATE flexbeam_validation_harness)
+
+# Modal analysis: the linearization against Wright et al., closed forms, the
+# dense paper equations and the rigid-element chain; Campbell diagrams; cost.
+add_executable(modal_validation modal_validation.cpp)
+target_include_directories(modal_validation PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_link_libraries(modal_validation PRIVATE flexbeam_validation_harness)

@@ -238,6 +238,13 @@ def main():
                                  "message": r["message"]} for x, r in tlm + ccm]},
         "energy_drift": drift, "stiff": stiff, "slender": slender,
     }
+    # The modal analysis's cost, measured side by side by modal_validation
+    # (an earlier step of run.sh): linearization against its own right-hand
+    # side, a frequency against a simulation, a Campbell diagram.
+    modal_path = os.path.join(out, "modal.json")
+    if os.path.exists(modal_path):
+        with open(modal_path) as f:
+            perf["modal_analysis"] = json.load(f)["cost"]
     with open(os.path.join(out, "performance.json"), "w") as f:
         json.dump(perf, f, indent=1)
 

@@ -9,6 +9,10 @@
 #   3. validates 3-D beams: rotating cantilever frequencies (Wright et al. 1982),
 #      hub radius and tip mass, propeller moment, spin-up droop
 #                                                          -> report.md, summary.json "beam3d"
+#      and the modal analysis: Wright's table from the linearization, the
+#      Campbell diagram of Example 4.2 (CCM and TLM), the free hub against the
+#      dense paper equations, damping ratios, the arm against RFE chains, cost
+#                                                          -> report.md, summary.json "modal_analysis"
 #      and non-uniform sections: stepped and tapered beams against a closed
 #      form and a shooting solution, the example blade -> report.md, summary.json "nonuniform"
 #   4. loads along the beam: root moment and hub reaction of Examples 4.1 and
@@ -46,7 +50,8 @@ bash "$root/.ci/install-deps.sh"
 jobs="$(nproc 2>/dev/null || echo 2)"
 cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$root/build" -j "$jobs" --target paper_validation links_validation floating_frames_validation \
-    beam3d_validation nonuniform_validation loads_validation flexible_slider_crank tapered_blade \
+    beam3d_validation nonuniform_validation modal_validation loads_validation flexible_slider_crank \
+    tapered_blade \
     bench_rhs performance sweep_demo
 out="$root/build/validation"
 mkdir -p "$out"
@@ -111,9 +116,11 @@ tail -n 2 "$out/slider_crank.txt"
 checked floating_frames_validation
 "$py" "$root/validation/make_floating_frames.py" "$out"
 
-begin 2 "3-D beams and non-uniform sections (rotating cantilever vs Wright et al., propeller moment, droop; stepped and tapered beams)"
+begin 2 "3-D beams, non-uniform sections, modal analysis (rotating cantilever vs Wright et al., propeller moment, droop; stepped and tapered beams; Campbell diagrams, free hub, arm vs chain)"
 checked beam3d_validation
 "$py" "$root/validation/make_beam3d.py" "$out"
+checked modal_validation
+"$py" "$root/validation/make_modal.py" "$out"
 checked nonuniform_validation
 "$py" "$root/validation/make_nonuniform.py" "$out"
 "$root/build/examples/tapered_blade" --csv "$out/data/tapered_blade.csv" > "$out/tapered_blade.txt"
