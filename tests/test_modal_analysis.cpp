@@ -656,6 +656,45 @@ TEST(ModalAnalysis, ModeStatesAndFilesHoldTheModes) {
                              (w.beam->getModel().numDofs() + 3 * 11));
 }
 
+// Beams split into floating frames and modal beams are linearized piece by
+// piece, coordinate by coordinate: the linearized dynamics of k pieces are
+// those of the unsplit beam (the frames only re-parametrize the rigid part),
+// and a modal beam keeping all its modes is the FE beam.
+TEST(ModalAnalysis, SplitAndModalBeamsHaveTheFrequenciesOfTheFeBeam) {
+    const BeamSection s = test::example2Section();
+    BeamOptions o;
+    o.length = 1.8;
+    o.numElements = 8;
+    o.tipMass = 0.09;
+    auto frequencies = [&](const BeamOptions& opt, double Omega) {
+        SpinningBeam sb(s, opt, Omega, 0.121);
+        return flexibleFrequencies(analyzeModes(sb.system, sb.state()));
+    };
+    for (double Omega : {0.0, 3.473}) {
+        const std::vector<double> fe = frequencies(o, Omega);
+        for (int k : {2, 4}) {
+            BeamOptions split = o;
+            split.floatingFrames = k;
+            const std::vector<double> w = frequencies(split, Omega);
+            ASSERT_EQ(w.size(), fe.size());
+            double worst = 0;
+            for (std::size_t i = 0; i < 6; ++i)
+                worst = std::max(worst, std::abs(w[i] / fe[i] - 1));
+            std::printf("spin %.3f rad/s, %d floating frames: first 6 frequencies within %.1e of "
+                        "the unsplit beam's\n",
+                        Omega, k, worst);
+            EXPECT_LT(worst, 1e-8);
+        }
+        BeamOptions modal = o;
+        modal.modal.enabled = true;
+        modal.modal.numModes = 16; // all of the 8-element beam's modes
+        const std::vector<double> w = frequencies(modal, Omega);
+        ASSERT_EQ(w.size(), fe.size());
+        for (std::size_t i = 0; i < w.size(); ++i)
+            EXPECT_NEAR(w[i], fe[i], 1e-8 * fe[i]) << i;
+    }
+}
+
 // Test 9: bad input, one test per rule.
 TEST(ModalAnalysisInput, BadInputIsRefusedWithTheRule) {
     const BeamSection s = test::example2Section();

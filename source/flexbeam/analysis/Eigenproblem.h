@@ -24,8 +24,9 @@ finite-difference steps of the linearization) so that positions in metres
 and rates in metres per second weigh alike; empty: no scaling. The vectors
 are returned in the unscaled coordinates. The scaled matrix is balanced
 further (Parlett & Reinsch) so that small eigenvalues of a stiff system are
-accurate relative to their own size. Dense, O(n^3): about a second
-for n = 1 000 on one core; beyond a few thousand states a sparse
+accurate relative to their own size. Dense, O(n^3), eigenvectors
+included: 0.04 s for n = 200, 0.5 s for 500, 4 s for 1 000 on one core of
+the machine the README names; beyond about a thousand states a sparse
 shift-invert solver for the lowest modes (Spectra, Debian package
 libspectra-dev) is the tool. Throws std::invalid_argument for a matrix that
 is not square, not finite, or a scale that is not positive and finite, and
