@@ -29,8 +29,7 @@ int main(int argc, char** argv) {
         SimbodyMatterSubsystem matter(system);
         GeneralForceSubsystem forces(system);
         Force::Gravity(forces, matter, gravity);
-        flexbeam::BeamSubsystem beams(system); // last force subsystem
-        beams.setGravity(gravity);             // the beams feel the same gravity
+        flexbeam::BeamSubsystem beams(system); // last force subsystem; feels the Force::Gravity
 
         // Shoulder: a motor on a pin about z (rotor and gearbox reflected
         // inertia 0.2 kg m^2).

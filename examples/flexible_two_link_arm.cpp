@@ -27,8 +27,7 @@ int main(int argc, char** argv) {
         SimbodyMatterSubsystem matter(system);
         GeneralForceSubsystem forces(system);
         Force::Gravity(forces, matter, gravity);
-        flexbeam::BeamSubsystem beams(system); // last force subsystem
-        beams.setGravity(gravity);             // the beams feel the same gravity
+        flexbeam::BeamSubsystem beams(system); // last force subsystem; feels the Force::Gravity
 
         const Body::Rigid housing(MassProperties(0.2, Vec3(0), Inertia(2e-4)));
         MobilizedBody::Pin shoulder(matter.Ground(), Transform(), housing, Transform());

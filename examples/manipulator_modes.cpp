@@ -48,7 +48,6 @@ int main(int argc, char** argv) {
         GeneralForceSubsystem forces(system);
         Force::Gravity(forces, matter, gravity);
         flexbeam::BeamSubsystem beams(system);
-        beams.setGravity(gravity);
 
         MobilizedBody::Pin shoulder(
             matter.Ground(), Transform(),

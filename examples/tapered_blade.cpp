@@ -135,7 +135,6 @@ int main(int argc, char** argv) {
         //    station of the table, bending in both planes and torsion, the
         //    modes of the blade spinning at the held rate below 400 rad/s.
         flexbeam::BeamSubsystem beams(system);
-        beams.setGravity(Vec3(0, 0, -g));
         const flexbeam::SectionProfile blade = flexbeam::SectionProfile::fromCsv(table);
         flexbeam::BeamOptions o;
         o.length = blade.span(); // 5 m

@@ -39,7 +39,6 @@ struct TwoLinkArm {
     TwoLinkArm(int chainSegments, int elements, double shoulderAngle, const SimTK::Vec3& g)
         : angle(shoulderAngle) {
         SimTK::Force::Gravity(forces, matter, g);
-        beams.setGravity(g);
         auto rigid = [](double m, double i) {
             return SimTK::Body::Rigid(
                 SimTK::MassProperties(m, SimTK::Vec3(0), SimTK::Inertia(i, i, i)));

@@ -103,6 +103,9 @@ void BeamSubsystem::setGravity(const Vec3& g) {
 const Vec3& BeamSubsystem::getGravity() const {
     return getGuts().gravity();
 }
+Vec3 BeamSubsystem::getGravity(const State& state) const {
+    return getGuts().gravityIn(state);
+}
 void BeamSubsystem::setShowDeformedShape(bool show) {
     updGuts().setShowDeformedShape(show);
 }
@@ -324,12 +327,26 @@ BeamSubsystem::Guts::RootKinematics BeamSubsystem::Guts::rootKinematics(const St
 }
 
 double BeamSubsystem::Guts::gravityPotential(const State& s, int b) const {
-    if (gravity_ == Vec3(0))
+    const Vec3 g = gravityIn(s);
+    if (g == Vec3(0))
         return 0;
     const BeamModel& m = *beams_[b].model;
     const Transform X = X_GF(s, b);
     const Vec3 c_G = X.R() * toSimTK(m.firstMassMoment(q(s, b)));
-    return -dot(gravity_, m.totalMass() * X.p() + c_G);
+    return -dot(g, m.totalMass() * X.p() + c_G);
+}
+
+Vec3 BeamSubsystem::Guts::gravityIn(const State& s) const {
+    if (gravityForces_.empty() && uniformGravityForces_.empty())
+        return gravity_;
+    Vec3 g(0);
+    for (const SimTK::Force::Gravity& f : gravityForces_)
+        if (!f.isDisabled(s))
+            g += f.getGravityVector(s);
+    for (const SimTK::Force::UniformGravity& f : uniformGravityForces_)
+        if (!f.isDisabled(s))
+            g += f.getGravity();
+    return g;
 }
 
 SpatialVec BeamSubsystem::Guts::momentumInGround(const State& s, int b) const {
@@ -404,6 +421,40 @@ int BeamSubsystem::Guts::realizeSubsystemTopologyImpl(State& s) const {
         }
     }
     matter_ = &getMultibodySystem().getMatterSubsystem();
+    // The system's gravity: every Force::Gravity (and Force::UniformGravity)
+    // of its GeneralForceSubsystems. The beams feel what they apply, read from
+    // the State; a vector given to setGravity() must agree with them.
+    gravityForces_.clear();
+    uniformGravityForces_.clear();
+    Vec3 defaultGravity(0);
+    for (SubsystemIndex i(0); i < sys.getNumSubsystems(); ++i) {
+        const Subsystem& sub = sys.getSubsystem(i);
+        if (sub.getName() != "GeneralForceSubsystem")
+            continue;
+        const auto& forces = static_cast<const SimTK::GeneralForceSubsystem&>(sub);
+        for (SimTK::ForceIndex f(0); f < forces.getNumForces(); ++f) {
+            const SimTK::Force& force = forces.getForce(f);
+            if (SimTK::Force::Gravity::isInstanceOf(force)) {
+                gravityForces_.push_back(SimTK::Force::Gravity::downcast(force));
+                if (!force.isDisabledByDefault())
+                    defaultGravity += gravityForces_.back().getDefaultGravityVector();
+            } else if (SimTK::Force::UniformGravity::isInstanceOf(force)) {
+                uniformGravityForces_.push_back(SimTK::Force::UniformGravity::downcast(force));
+                if (!force.isDisabledByDefault())
+                    defaultGravity += uniformGravityForces_.back().getGravity();
+            }
+        }
+    }
+    if (gravityExplicit_ && !(gravityForces_.empty() && uniformGravityForces_.empty()) &&
+        (gravity_ - defaultGravity).norm() > 1e-12 * std::max(1.0, defaultGravity.norm())) {
+        std::ostringstream os;
+        os << "flexbeam::BeamSubsystem: setGravity(" << gravity_
+           << " m/s^2) does not agree with the system's Force::Gravity (" << defaultGravity
+           << " m/s^2): the beams would feel another gravity than the bodies. Remove the "
+              "setGravity() call (the beams follow the system's Force::Gravity, from the "
+              "State) or give it the same vector";
+        throw std::logic_error(os.str());
+    }
     zOffset_.clear();
     touched_.clear();
     hubSlot_.clear();

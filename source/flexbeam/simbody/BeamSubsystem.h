@@ -56,8 +56,12 @@ Rules:
   every GeneralForceSubsystem (realizeTopology() throws otherwise), because
   the coupling needs all other forces to be known.
 - Every hub body needs positive mass in Simbody.
-- Gravity acting on the beams is set here (setGravity()); it is not read from
-  Force::Gravity elements, so give both the same vector.
+- Gravity: the beams feel the gravity of the system's Force::Gravity
+  elements (and Force::UniformGravity), read from the State, so that a change
+  of gravity in the State (Force::Gravity::setGravityVector()) or a disabled
+  element is followed. setGravity() gives beams gravity in a system without
+  such an element; with one, it must agree with it (realizeTopology() throws
+  otherwise).
 
 Potential energy (strain + gravity of the beams) is included in
 MultibodySystem::calcPotentialEnergy(). Kinetic energy is not included in
@@ -68,11 +72,21 @@ public:
     /** Creates the subsystem and adds it to @p system (which owns it). */
     explicit BeamSubsystem(SimTK::MultibodySystem& system);
 
-    /** Gravity acting on all beams and tip masses, m/s^2, expressed in Ground.
-    Default zero. Changing it invalidates the topology. */
+    /** Gravity acting on all beams and tip masses, m/s^2, expressed in
+    Ground, for a system without a Force::Gravity element (default zero). A
+    system with one does not need it: the beams follow the element's gravity
+    (getGravity(const State&)); given anyway, the vector must agree with the
+    element's default (realizeTopology() throws std::logic_error naming both
+    vectors otherwise). Throws std::invalid_argument for a non-finite vector.
+    Changing it invalidates the topology. */
     void setGravity(const SimTK::Vec3& gravity);
-    /** Gravity set by setGravity(), m/s^2, in Ground. */
+    /** Gravity set by setGravity(), m/s^2, in Ground (zero if never set). */
     const SimTK::Vec3& getGravity() const;
+    /** The gravity the beams feel in @p state, m/s^2, in Ground: the sum of
+    the system's enabled Force::Gravity and Force::UniformGravity elements
+    (their vectors in the State), or setGravity()'s vector if the system has
+    none. The state must be realized to Stage::Topology. */
+    SimTK::Vec3 getGravity(const SimTK::State& state) const;
 
     /** Enable or disable drawing of the deformed beams (default on). The
     geometry is only generated when a Visualizer asks for it. */

@@ -378,13 +378,14 @@ SpatialVec BeamSubsystem::Guts::carriedMomentum(const State& s) const {
 }
 
 double BeamSubsystem::Guts::carriedGravityPotential(const State& s) const {
-    if (gravity_ == Vec3(0))
+    const Vec3 gravity = gravityIn(s);
+    if (gravity == Vec3(0))
         return 0;
     double pe = 0;
     for (const BeamRecord& r : beams_)
         for (const CarriedRecord& c : r.carried) {
             const MobilizedBody& mb = matter().getMobilizedBody(c.body);
-            pe += mb.getBodyMass(s) * dot(gravity_, mb.findMassCenterLocationInGround(s));
+            pe += mb.getBodyMass(s) * dot(gravity, mb.findMassCenterLocationInGround(s));
         }
     return pe;
 }

@@ -182,7 +182,7 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
     cache.beams.resize(beams_.size());
     const int T = int(touched_.size());
     Workspace& ws = cache.work;
-    const Eigen::Vector3d g_G = toEigen(gravity_);
+    const Eigen::Vector3d g_G = toEigen(gravityIn(s));
     Vector6d G_G = Vector6d::Zero(); // gravity as a spatial acceleration
     G_G.tail<3>() = g_G;
 

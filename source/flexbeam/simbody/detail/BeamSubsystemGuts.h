@@ -154,9 +154,15 @@ public:
 
     void setGravity(const SimTK::Vec3& g) {
         gravity_ = g;
+        gravityExplicit_ = true;
         invalidateSubsystemTopologyCache();
     }
+    /** The gravity setGravity() gave (zero if it was never called). */
     const SimTK::Vec3& gravity() const { return gravity_; }
+    /** The gravity the beams feel in @p s: the sum of the system's enabled
+    Force::Gravity (and Force::UniformGravity) elements, from the State; the
+    vector of setGravity() if the system has none. */
+    SimTK::Vec3 gravityIn(const SimTK::State& s) const;
     void setShowDeformedShape(bool b) { drawing_.showDeformedShape = b; }
     void setDrawing(const BeamDrawing& d) { drawing_ = d; }
     const BeamDrawing& drawing() const { return drawing_; }
@@ -254,6 +260,10 @@ protected:
 private:
     std::vector<BeamRecord> beams_;
     SimTK::Vec3 gravity_{0, 0, 0};
+    bool gravityExplicit_ = false;
+    // The system's gravity elements, found at realizeTopology().
+    mutable std::vector<SimTK::Force::Gravity> gravityForces_;
+    mutable std::vector<SimTK::Force::UniformGravity> uniformGravityForces_;
     BeamDrawing drawing_;
     // Topology cache.
     mutable std::vector<int> zOffset_; // start of each beam's z block in this subsystem
