@@ -56,6 +56,8 @@ set(FLEXBEAM_MODEL_SOURCES
     flexbeam/model/RigidAttachment.cpp
     flexbeam/model/InertiaAssembly.cpp
     flexbeam/model/Equations.cpp
+    flexbeam/model/ExactEquations.cpp
+    flexbeam/model/ExactField.cpp
     flexbeam/model/ModalReduction.cpp
     flexbeam/model/SectionLoads.cpp
     flexbeam/model/BeamModel.cpp

@@ -97,3 +97,53 @@ TEST(Gravity, BeamsFeelTheSystemsForceGravityFromTheState) {
     none.beams.solveStaticEquilibrium(sn);
     EXPECT_NEAR(-none.beam->getTipDeflection(sn), droop, 1e-12 * droop);
 }
+
+// Implicit integration of beams in floating frames: CPodes (BDF, Newton)
+// settles a heavy cantilever (q = rho g L^3 / EI = 3, 8 elements) with
+// stiffness-proportional damping b2 to its static equilibrium, split into 4
+// frames as unsplit, in as many steps. (Before the pieces used the exact
+// field's inertia the split run did not finish: the junction's lifted
+// inertia made the right-hand side non-smooth.) Tighter than about 1e-5 the
+// split run stalls once at rest: CPodes' difference-quotient Jacobian
+// perturbs a velocity by sqrt(eps) |u|, which at rest falls below the
+// round-off of the split beam's right-hand side (README, "Large deflection").
+TEST(Implicit, CPodesSettlesASplitDampedBeamToItsStaticEquilibrium) {
+    BeamSection s;
+    s.massPerLength = 1;
+    s.bendingStiffness = 1;
+    const SimTK::Vec3 g(0, -3, 0);
+    struct Run {
+        double tip = 0, statics = 0;
+        int steps = 0;
+    };
+    auto run = [&](int k) {
+        BeamOptions o;
+        o.length = 1;
+        o.numElements = 8;
+        o.floatingFrames = k;
+        o.divergenceLimit = 10;
+        o.rayleighStiffness = 0.1; // first mode zeta 0.18, the highest overdamped
+        Cantilever c(s, o, &g);
+        SimTK::State st = c.system.realizeTopology();
+        SimTK::State eq = st;
+        c.beams.solveStaticEquilibrium(eq);
+        c.system.realize(eq, SimTK::Stage::Position);
+        Run r;
+        r.statics = c.beam->getTipDeflection(eq);
+        SimTK::CPodesIntegrator integ(c.system, SimTK::CPodes::BDF, SimTK::CPodes::Newton);
+        integ.setAccuracy(1e-5);
+        SimTK::TimeStepper ts(c.system, integ);
+        ts.initialize(st);
+        ts.stepTo(40.0); // 26 time constants of the first mode
+        c.system.realize(integ.getState(), SimTK::Stage::Position);
+        r.tip = c.beam->getTipDeflection(integ.getState());
+        r.steps = integ.getNumStepsTaken();
+        std::printf("k = %d: tip %.8f m, static %.8f m, %d CPodes steps\n", k, r.tip, r.statics,
+                    r.steps);
+        return r;
+    };
+    const Run one = run(1), four = run(4);
+    EXPECT_NEAR(one.tip, one.statics, 1e-4 * std::abs(one.statics));
+    EXPECT_NEAR(four.tip, four.statics, 1e-4 * std::abs(four.statics));
+    EXPECT_LT(four.steps, 1.5 * one.steps);
+}

@@ -32,7 +32,14 @@ struct Case {
     bool rotary = false;     // section inertias j_y != j_z and a full tip inertia tensor
     bool bendingRotary = false; // the sections' inertia turns with the slopes too
     bool varying = false;    // every section property varies along x (a table with a step)
+    bool exact = false;      // InertiaModel::ExactField instead of the second-order energy
 };
+
+// The same case with the exact field's kinetic energy.
+Case exactField(Case c) {
+    c.exact = true;
+    return c;
+}
 
 // Attached bodies with every coupling: mass centre off the section in all
 // three directions, a full inertia tensor; one inside an element, one at
@@ -63,6 +70,8 @@ BeamModel makeModel(const Case& c) {
     o.tipMass = c.tipMass;
     o.tipMassPosition = c.tipPosition;
     o.tipRotaryInertia = c.tipInertia;
+    if (c.exact)
+        o.inertia = InertiaModel::ExactField;
     if (c.rotary)
         o.tipInertia = {4e-3, 3e-3, 2e-3, 5e-4, -4e-4, 3e-4};
     if (c.modes > 0) {
@@ -269,12 +278,16 @@ TEST_P(Consistency, SecondOrderKineticEnergyIsTheExpansionOfTheExactOne) {
         const double t2 = m.kineticEnergy(eps * q, eps * qd, V);
         const double te = exactKineticEnergy(m, m.toFE(eps * q), m.toFE(eps * qd), V);
         const double diff = std::abs(t2 - te);
-        if (previous > 0) {
+        const Case& c = GetParam();
+        if (c.exact) {
+            // The exact field's energy is the exact one (quadrature and the
+            // reference's differenced angular velocities aside).
+            EXPECT_LT(diff, 1e-10 * te) << "eps = " << eps;
+        } else if (previous > 0) {
             // Third order: halving eps divides the difference by ~8 (2^3; the
             // quartic terms are negligible at these amplitudes). The TLM's
             // field is linear, so its energy is exactly quadratic, unless
             // rigid bodies turn with the slope (their rotation is not linear).
-            const Case& c = GetParam();
             if (c.model == DeformationModel::CCM || c.bodies || c.torsion || c.rotary) {
                 EXPECT_GT(previous / diff, 7.0) << "eps = " << eps;
                 EXPECT_LT(previous / diff, 9.0) << "eps = " << eps;
@@ -352,7 +365,15 @@ TEST_P(Consistency, EquationsAreLagrangeAndEulerPoincareOfTheSecondOrderEnergy) 
     const Eigen::VectorXd qddModel = d.accelerations(A);
     // q equations: d/dt dT/dqd - dT/dq = M (qdd - qdd(A)) - K q.
     const Eigen::VectorXd lhs = dpq - dTdq;
-    const Eigen::VectorXd rhs = m.multiplyByMass(qdd - qddModel) - m.multiplyByStiffness(q);
+    // M(q) from the momenta at rest (constant for the second-order energy).
+    Eigen::MatrixXd Mq(n, n);
+    for (int j = 0; j < n; ++j) {
+        const Eigen::VectorXd ej = Eigen::VectorXd::Unit(n, j);
+        Mq.col(j) = m.generalizedMomentum(q, ej, FrameMotion{}).first;
+        if (!GetParam().exact)
+            EXPECT_LT((Mq.col(j) - m.multiplyByMass(ej)).norm(), 1e-12 * (1 + Mq.col(j).norm()));
+    }
+    const Eigen::VectorXd rhs = Mq * (qdd - qddModel) - m.multiplyByStiffness(q);
     EXPECT_LT((lhs - rhs).norm(), 1e-6 * (1 + rhs.norm())) << "lhs " << lhs.transpose()
                                                            << "\nrhs " << rhs.transpose();
     // Hub: dH/dt + w x H + v x P = -W, dP/dt + w x P = -F, with qdd arbitrary.
@@ -474,3 +495,30 @@ TEST(QuadraticDrag, AtZeroDeformationMatchesPaperMatrices42To45) {
     EXPECT_NEAR(Qtheta, QthetaPaper, 1e-10 * std::abs(QthetaPaper));
     EXPECT_LT((Qq - QqPaper).norm(), 1e-10 * QqPaper.norm());
 }
+
+// The exact field's energy (InertiaModel::ExactField) through the same
+// checks: its energy is the exact one, its momenta and equations are the
+// derivatives of it. Every family of terms: CCM and TLM, axial DOFs, tip mass
+// and body, modal reduction, attached bodies, 3-D with section inertia
+// (turning with the twist, and with the slopes), varying sections.
+INSTANTIATE_TEST_SUITE_P(
+    ExactField, Consistency,
+    ::testing::Values(exactField(Case{DeformationModel::CCM, false, 0, std::nan(""), 0}),
+                      exactField(Case{DeformationModel::CCM, true, 0.3, 0.9, 0.002}),
+                      exactField(Case{DeformationModel::TLM, true, 0.3, 0.9, 0.002}),
+                      exactField(Case{DeformationModel::CCM, false, 0.3, 1.2, 0.002, 3, 5.0}),
+                      exactField(Case{DeformationModel::CCM, true, 0.3, 0.9, 0.002, 0, 0, true}),
+                      exactField(Case{DeformationModel::CCM, true, 0, std::nan(""), 0, 5, 0.0,
+                                      true}),
+                      exactField(Case{DeformationModel::CCM, true, 0.3, 0.9, 0.002, 0, 0, false,
+                                      true, true}),
+                      exactField(Case{DeformationModel::CCM, false, 0.3, 1.2, 0.002, 0, 0,
+                                      false, true, true, true}),
+                      exactField(Case{DeformationModel::CCM, true, 0.3, 0.9, 0.002, 0, 0, false,
+                                      true, true, true, true}),
+                      exactField(Case{DeformationModel::TLM, false, 0, std::nan(""), 0, 0, 0,
+                                      true, true, false, true, true}),
+                      exactField(Case{DeformationModel::CCM, true, 0.3, 0.9, 0.002, 0, 0, true,
+                                      true, true, true, true, true}),
+                      exactField(Case{DeformationModel::CCM, true, 0.3, 0.9, 0.002, 5, 4.0,
+                                      false, true, true, true, true, true})));

@@ -191,7 +191,8 @@ TEST(SectionLoads, SpinningBeamAxialForceIsTheCentrifugalLoadForBothModels) {
 // The force summation at x = 0 is an independent path to the hub reaction
 // W = W0 + Lambda A + sum R_j W_j of the equations of motion: every part of
 // the beam (line density, tip mass and inertia, sections, carried bodies,
-// drag), in 3-D, for FE and modal beams.
+// drag), in 3-D, for FE and modal beams, with the second-order and the
+// exact-field inertia.
 TEST(SectionLoads, ForceSummationAtTheRootIsTheHubReaction) {
     std::mt19937 rng(7);
     std::uniform_real_distribution<double> u(-1, 1);
@@ -204,8 +205,10 @@ TEST(SectionLoads, ForceSummationAtTheRootIsTheHubReaction) {
                               {part(1.5), part(1.2), part(0.9), part(0.5), part(0.3)});
     for (bool modal : {false, true})
         for (bool vary : {false, true})
-        for (DeformationModel model : {DeformationModel::CCM, DeformationModel::TLM}) {
+        for (DeformationModel model : {DeformationModel::CCM, DeformationModel::TLM})
+        for (InertiaModel inertia : {InertiaModel::SecondOrder, InertiaModel::ExactField}) {
             BeamOptions o = full3d(5, model);
+            o.inertia = inertia;
             o.tipMass = 0.3;
             o.tipInertia.xx = 2e-3;
             o.tipInertia.yy = 1e-3;
@@ -243,7 +246,8 @@ TEST(SectionLoads, ForceSummationAtTheRootIsTheHubReaction) {
             const Vector6d hub = d.W0 + d.Lambda * A + d.ports[0].R * W0 + d.ports[1].R * W1;
             const Vector6d sum = m.outboardLoad(0.0, x, xd, xdd, V, A, ports);
             EXPECT_LT((sum - hub).norm(), 1e-12 * hub.norm())
-                << "modal " << modal << " varying " << vary << " model " << int(model) << "\n"
+                << "modal " << modal << " varying " << vary << " model " << int(model)
+                << " inertia " << int(inertia) << "\n"
                 << sum.transpose() << "\n"
                 << hub.transpose();
             // The same through sectionLoads (F = S at the root).

@@ -236,6 +236,10 @@ BeamModel::BeamModel(const SectionProfile& section, const BeamOptions& options,
     detail::precomputeSolves(fe_);
     if (options.modal.enabled)
         buildModalBasis();
+    exact_ = options.inertia == InertiaModel::ExactField;
+    if (exact_)
+        field_ = detail::buildExactField(mesh_, profile_, options_, tipX_, tipBody(), bodies_,
+                                         basis_);
 }
 
 AttachedBody BeamModel::tipBody() const {
@@ -258,6 +262,9 @@ Eigen::VectorXd BeamModel::fromFE(const Eigen::VectorXd& q) const {
 
 BeamDynamics BeamModel::evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xd,
                                  const FrameMotion& V) const {
+    if (exact_)
+        return isReduced() ? detail::evaluateExactEquations(modal_, field_, options_, x, xd, V)
+                           : detail::evaluateExactEquations(fe_, field_, options_, x, xd, V);
     return isReduced() ? detail::evaluateEquations(modal_, options_, x, xd, V)
                        : detail::evaluateEquations(fe_, options_, x, xd, V);
 }
@@ -265,6 +272,10 @@ BeamDynamics BeamModel::evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd
 std::pair<Eigen::VectorXd, Vector6d>
 BeamModel::generalizedMomentum(const Eigen::VectorXd& x, const Eigen::VectorXd& xd,
                                const FrameMotion& V) const {
+    if (exact_) {
+        const detail::ExactInertia ex = detail::exactInertia(field_, options_, x, xd, V);
+        return {ex.generalizedMomentum, ex.momentum};
+    }
     return isReduced() ? detail::momentumOf(modal_.kinetic, x, xd, V)
                        : detail::momentumOf(fe_.kinetic, x, xd, V);
 }
@@ -279,6 +290,9 @@ Eigen::VectorXd BeamModel::multiplyByStiffness(const Eigen::VectorXd& x) const {
 
 Eigen::Matrix<double, Eigen::Dynamic, 6>
 BeamModel::couplingColumns(const Eigen::VectorXd& x) const {
+    if (exact_)
+        return detail::exactInertia(field_, options_, x, Eigen::VectorXd::Zero(x.size()), {})
+            .E;
     return isReduced() ? detail::couplingMatrix(modal_, x)
                        : detail::couplingMatrix(fe_, x);
 }
@@ -299,12 +313,25 @@ Vector6d BeamModel::spatialMomentum(const Eigen::VectorXd& x, const Eigen::Vecto
 }
 
 Eigen::Vector3d BeamModel::firstMassMoment(const Eigen::VectorXd& x) const {
+    if (exact_)
+        return detail::exactInertia(field_, options_, x, Eigen::VectorXd::Zero(x.size()), {})
+            .firstMoment;
     return isReduced() ? firstMomentOf(modal_, x) : firstMomentOf(fe_, x);
 }
 
 DissipationBreakdown BeamModel::dissipation(const Eigen::VectorXd& x,
                                             const Eigen::VectorXd& xd,
                                             const FrameMotion& V) const {
+    if (exact_) {
+        const detail::ExactInertia ex = detail::exactInertia(field_, options_, x, xd, V);
+        DissipationBreakdown d;
+        if (isReduced() ? !detail::isEmpty(modal_.damping) : !detail::isEmpty(fe_.damping))
+            d.rayleigh = isReduced() ? detail::bil(modal_.damping, xd, xd)
+                                     : detail::bil(fe_.damping, xd, xd);
+        d.linearDrag = ex.linearDragPower;
+        d.quadraticDrag = ex.quadraticDragPower;
+        return d;
+    }
     return isReduced() ? detail::dissipation(modal_, options_, x, xd, V)
                        : detail::dissipation(fe_, options_, x, xd, V);
 }
@@ -491,6 +518,7 @@ void BeamModel::buildModalBasis() {
     if (!basisBodies_.empty()) {
         BeamOptions plain = options_;
         plain.modal = ModalOptions();
+        plain.inertia = InertiaModel::SecondOrder; // only its operators are used
         std::vector<AttachedBody> all = bodies_;
         all.insert(all.end(), basisBodies_.begin(), basisBodies_.end());
         loaded = std::make_unique<BeamModel>(profile_, plain, std::move(all));

@@ -44,6 +44,7 @@ the same equations run on projected k x k operators, O(k^2). */
 #include "flexbeam/model/SectionLoads.h"
 #include "flexbeam/model/SectionProfile.h"
 #include "flexbeam/model/Spatial.h"
+#include "flexbeam/model/detail/ExactField.h"
 #include "flexbeam/model/detail/Operators.h"
 #include "flexbeam/model/detail/SecondOrderInertia.h"
 
@@ -109,6 +110,11 @@ public:
     /** Number of generalized coordinates: k with modal reduction, else numDofs(). */
     int numCoordinates() const { return isReduced() ? int(basis_.cols()) : numDofs(); }
     bool isReduced() const { return options_.modal.enabled; } ///< modal reduction on
+    /** The kinetic energy in use: SecondOrder or ExactField
+    (BeamOptions::inertia; Automatic is SecondOrder here). */
+    InertiaModel inertiaModel() const {
+        return exact_ ? InertiaModel::ExactField : InertiaModel::SecondOrder;
+    }
     /** The modal basis Phi (numDofs() x k, mass-normalized); empty if not reduced. */
     const Eigen::MatrixXd& modalBasis() const { return basis_; }
     /** Frequencies of the kept modes, rad/s (of the reference-spin stiffness
@@ -147,7 +153,8 @@ public:
     /** FE stiffness K, eq. (20), banded. */
     const BandMatrix& stiffness() const { return fe_.stiffness; }
     /** FE mass matrix M = M_qq (eqs 19, A.3, the sections' and the tip body's
-    rotational inertia and the attached bodies), banded SPD. */
+    rotational inertia and the attached bodies), banded SPD; with
+    InertiaModel::ExactField the mass matrix at q = 0. */
     const BandMatrix& mass() const { return fe_.kinetic.M; }
     /** Cholesky factor of mass(), computed once. */
     const BandCholesky& massFactor() const { return fe_.massFactor; }
@@ -160,7 +167,8 @@ public:
     std::pair<Eigen::VectorXd, Vector6d> generalizedMomentum(const Eigen::VectorXd& x,
                                                              const Eigen::VectorXd& xd,
                                                              const FrameMotion& V) const;
-    /** M x (generalized: Phi^T M Phi x with modal reduction). */
+    /** M x (generalized: Phi^T M Phi x with modal reduction); M at q = 0
+    with InertiaModel::ExactField. */
     Eigen::VectorXd multiplyByMass(const Eigen::VectorXd& x) const;
     /** K x (generalized: Phi^T K Phi x with modal reduction). */
     Eigen::VectorXd multiplyByStiffness(const Eigen::VectorXd& x) const;
@@ -170,7 +178,7 @@ public:
     couplingColumns(const Eigen::VectorXd& x) const;
 
     /** Generalized: kinetic energy of beam (centroid and sections), tip and
-    attached bodies (second order, eq. 16), J. */
+    attached bodies (second order, eq. 16; exact for InertiaModel::ExactField), J. */
     double kineticEnergy(const Eigen::VectorXd& x, const Eigen::VectorXd& xd,
                          const FrameMotion& V) const;
     /** Generalized: strain energy 1/2 x^T K x, eq. (17), J. */
@@ -292,6 +300,8 @@ private:
     double totalMass_ = 0;
     detail::FeOperators fe_;
     detail::ModalOperators modal_;
+    bool exact_ = false;        ///< InertiaModel::ExactField
+    detail::ExactField field_;  ///< its points and bodies (generalized coordinates)
     Eigen::MatrixXd basis_;
     Eigen::VectorXd modalFrequencies_;
 

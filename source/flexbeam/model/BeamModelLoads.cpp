@@ -72,6 +72,17 @@ Vector6d BeamModel::outboardLoad(double station, const Eigen::VectorXd& x,
     if (!portWrenches.empty())
         checkSize("outboardLoad", "portWrenches", long(portWrenches.size()),
                   numAttachedBodies());
+    if (exact_) {
+        // The same balance with the exact field of the part beyond the cut.
+        const detail::ExactField seg = detail::buildExactField(
+            mesh_, profile_, options_, tipX_, tipBody(), bodies_, basis_, station);
+        const detail::ExactInertia ex = detail::exactInertia(seg, options_, x, xd, V);
+        Vector6d W = ex.dragOnHub - ex.hA - ex.A * A - ex.E.transpose() * xdd;
+        for (int j = 0; j < numAttachedBodies() && !portWrenches.empty(); ++j)
+            if (bodies_[j].station >= station)
+                W += ex.ports[j].port.T.transpose() * portWrenches[j];
+        return W;
+    }
     const Eigen::VectorXd q = toFE(x), qd = toFE(xd), qdd = toFE(xdd);
 
     // Momentum balance of the part beyond the cut: the load it exerts on the

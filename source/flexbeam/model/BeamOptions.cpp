@@ -158,6 +158,10 @@ void validateBeamOptions(const BeamOptions& o) {
         rejectInput("BeamOptions.floatingFrames (k)", o.floatingFrames, "",
                     "lie in [1, " + std::to_string(numElementsInUse) +
                         "] (at least one frame, at most one per element)");
+    if (o.inertia != InertiaModel::Automatic && o.inertia != InertiaModel::SecondOrder &&
+        o.inertia != InertiaModel::ExactField)
+        rejectInput("BeamOptions.inertia", double(static_cast<int>(o.inertia)), "",
+                    "be InertiaModel::Automatic, SecondOrder or ExactField");
     requireNonNegative("BeamOptions.tipMass (m_t)", o.tipMass, "kg");
     if (!std::isnan(o.tipMassPosition) &&
         (!std::isfinite(o.tipMassPosition) || !(o.tipMassPosition > 0) ||

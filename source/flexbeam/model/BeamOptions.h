@@ -22,6 +22,31 @@ enum class DeformationModel {
     TLM
 };
 
+/** Which kinetic energy the equations of motion use. */
+enum class InertiaModel {
+    /** ExactField for the pieces of a beam split into floating frames and
+    for beams clamped to beams (flexbeam::Beam decides), SecondOrder for
+    every other beam. A BeamModel built directly treats it as SecondOrder. */
+    Automatic,
+    /** The paper's: the kinetic energy expanded to second order in the
+    deformation (eq. 16, appendix A): constant banded mass matrix, O(n) per
+    evaluation. Its articulated inertia (the beam's inertia as its root
+    frame feels it) is positive only to second order: at a local deflection
+    of a few per cent of a short piece it can turn indefinite, which a beam
+    clamped to another beam cannot tolerate (README, "Large deflection"). */
+    SecondOrder,
+    /** The exact kinetic energy of the same displacement field (the
+    foreshortening included in the velocity): mass matrix
+    M(q) = int rho J^T J with J = dp/dq, factored at every evaluation.
+    Positive definite at any deflection, and so is the articulated
+    inertia; equal to SecondOrder to second order in the deformation
+    (they differ by O(q^3)), exactly equal for the TLM without section
+    inertia. Dense: O(n^3) per evaluation for n FE DOFs, O(m^2) per Gauss
+    point for m modal coordinates; meant for short pieces and modal
+    coordinates. */
+    ExactField
+};
+
 /** Uniform cross-section properties of the beam. The section's principal
 axes are those of the root frame F at rest (x_F along the beam); its shear
 centre is at the centroid; Euler-Bernoulli (no shear deformation). */
@@ -206,6 +231,11 @@ struct BeamOptions {
     number of elements. The tip mass goes to the piece that holds its
     station. */
     int floatingFrames = 1;
+    /** The kinetic energy of the equations of motion (InertiaModel):
+    Automatic (default) uses the exact field's for the pieces of a split
+    beam and for beams clamped to beams, the paper's second-order one
+    otherwise. */
+    InertiaModel inertia = InertiaModel::Automatic;
 };
 
 /** Checks @p section and @p options; throws std::invalid_argument naming the

@@ -50,6 +50,15 @@ int BeamSubsystem::Guts::addChildBeam(int parent, double station, const Rotation
     record.parentStation = station;
     record.R_SF = R_SF;
     record.childIndex = int(p.children.size());
+    // Beams clamped to beams, and the beams they are clamped to, use the
+    // exact field's inertia unless told otherwise (InertiaModel::Automatic).
+    const bool parentAutomatic = p.options.inertia == InertiaModel::Automatic;
+    if (record.options.inertia == InertiaModel::Automatic) {
+        record.options.inertia = InertiaModel::ExactField;
+        record.model = std::make_shared<const BeamModel>(record.section, record.options);
+    }
+    if (parentAutomatic)
+        p.options.inertia = InertiaModel::ExactField;
     record.planarChain = p.planarChain && p.model->isPlanar() && turnsAboutZ(R_SF);
     const int index = addBeam(std::move(record));
     beams_[parent].children.push_back(index);
@@ -57,6 +66,8 @@ int BeamSubsystem::Guts::addChildBeam(int parent, double station, const Rotation
         rebuildModel(parent);
     } catch (...) {
         beams_[parent].children.pop_back();
+        if (parentAutomatic)
+            beams_[parent].options.inertia = InertiaModel::Automatic;
         beams_.pop_back();
         throw;
     }
@@ -80,6 +91,10 @@ int BeamSubsystem::Guts::addSplitBeam(BeamRecord record) {
         const int count = ne / k + (i < ne % k ? 1 : 0);
         BeamOptions po = o;
         po.floatingFrames = 1;
+        // A piece is a beam clamped to a beam: its articulated inertia must
+        // stay positive at any deflection (BeamOptions.h, InertiaModel).
+        if (po.inertia == InertiaModel::Automatic)
+            po.inertia = InertiaModel::ExactField;
         if (i + 1 == k) { // the rest: the whole beam's length exactly
             po.length = o.length - start;
         } else {

@@ -6,6 +6,7 @@
 
 #include "flexbeam/model/BeamDynamics.h"
 #include "flexbeam/model/BeamOptions.h"
+#include "flexbeam/model/detail/ExactField.h"
 #include "flexbeam/model/detail/Operators.h"
 
 namespace flexbeam::detail {
@@ -22,6 +23,14 @@ frame acceleration A) of the q equations M qdd = f - E A. */
 template <class Ops>
 Eigen::Matrix<double, Eigen::Dynamic, 6> couplingMatrix(const Ops& ops,
                                                         const Eigen::VectorXd& q);
+
+/** The same equations from the exact kinetic energy of the field
+(ExactField.h, InertiaModel::ExactField): the Gram matrix at q is factored
+per evaluation; stiffness and Rayleigh damping are those of @p ops. */
+template <class Ops>
+BeamDynamics evaluateExactEquations(const Ops& ops, const ExactField& field,
+                                    const BeamOptions& o, const Eigen::VectorXd& q,
+                                    const Eigen::VectorXd& qd, const FrameMotion& V);
 
 } // namespace flexbeam::detail
 #endif

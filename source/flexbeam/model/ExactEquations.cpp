@@ -1,0 +1,58 @@
+// The beam's equations of motion from the exact kinetic energy of its field
+// (detail/ExactField.h): the same BeamDynamics as the second-order equations
+// (Equations.cpp), with the Gram matrix of the state in place of the
+// constant mass matrix.
+#include "flexbeam/model/detail/Equations.h"
+
+#include <Eigen/Cholesky>
+#include <stdexcept>
+
+namespace flexbeam::detail {
+
+template <class Ops>
+BeamDynamics evaluateExactEquations(const Ops& ops, const ExactField& field,
+                                    const BeamOptions& o, const Eigen::VectorXd& q,
+                                    const Eigen::VectorXd& qd, const FrameMotion& V) {
+    const ExactInertia ex = exactInertia(field, o, q, qd, V);
+    // q equations: M(q) qdd + E(q) A + h_q = -K q - C qd + Q_drag.
+    Eigen::VectorXd f = ex.dragOnCoordinates - ex.hq - mul(ops.stiffness, q);
+    if (!isEmpty(ops.damping))
+        f -= mul(ops.damping, qd);
+    const Eigen::LLT<Eigen::MatrixXd> llt(ex.M);
+    if (llt.info() != Eigen::Success)
+        throw std::runtime_error(
+            "flexbeam: the beam's mass matrix of the exact field is not positive definite "
+            "(non-finite coordinates?)");
+    BeamDynamics d;
+    d.qdd0 = llt.solve(f);
+    d.Y = llt.solve(ex.E);
+    // Hub: W = -(A_rig A + E^T qdd + h_A) + W_drag.
+    d.W0 = ex.dragOnHub - ex.hA - ex.E.transpose() * d.qdd0;
+    d.Lambda = -ex.A + ex.E.transpose() * d.Y;
+    // Ports: a wrench W_j at S_j enters the q equations as J_j^T W_j and the
+    // hub's as T_j^T W_j.
+    const int np = field.numPorts;
+    d.ports.resize(np);
+    for (int j = 0; j < np; ++j) {
+        const BodyKinematics& k = ex.ports[j];
+        PortDynamics& pd = d.ports[j];
+        pd.Z = llt.solve(Eigen::MatrixXd(k.J.transpose()));
+        pd.a0 = k.J * d.qdd0 + k.port.kappa;
+        pd.P = k.port.T - k.J * d.Y;
+        pd.R = k.port.T.transpose() - ex.E.transpose() * pd.Z;
+    }
+    d.C = Eigen::MatrixXd::Zero(6 * np, 6 * np);
+    for (int j = 0; j < np; ++j)
+        for (int k = 0; k < np; ++k)
+            d.C.block<6, 6>(6 * j, 6 * k) = ex.ports[j].J * d.ports[k].Z;
+    return d;
+}
+
+template BeamDynamics evaluateExactEquations(const FeOperators&, const ExactField&,
+                                             const BeamOptions&, const Eigen::VectorXd&,
+                                             const Eigen::VectorXd&, const FrameMotion&);
+template BeamDynamics evaluateExactEquations(const ModalOperators&, const ExactField&,
+                                             const BeamOptions&, const Eigen::VectorXd&,
+                                             const Eigen::VectorXd&, const FrameMotion&);
+
+} // namespace flexbeam::detail
