@@ -3,7 +3,11 @@
 // points), the range indicator of the second-order field, implicit
 // integration of beams in floating frames.
 #include "TestSupport.h"
+#include "TipLoadedCantilever.h"
 #include "reference/ClosedForms.h"
+#include "reference/Elastica.h"
+#include "reference/HeavyElastica.h"
+#include "reference/MisesTruss.h"
 
 #include <gtest/gtest.h>
 
@@ -146,4 +150,231 @@ TEST(Implicit, CPodesSettlesASplitDampedBeamToItsStaticEquilibrium) {
     EXPECT_NEAR(one.tip, one.statics, 1e-4 * std::abs(one.statics));
     EXPECT_NEAR(four.tip, four.statics, 1e-4 * std::abs(four.statics));
     EXPECT_LT(four.steps, 1.5 * one.steps);
+}
+
+// The static solve on the heavy elastica (a cantilever under its own weight,
+// q = rho g L^3 / EI), against the shooting solution of
+// EI theta'' = q (L - s) cos(theta) (reference/HeavyElastica.h), with k = 1
+// ... 16 floating frames on a mesh of 16 elements: every solve converges on
+// the physical branch, and the tip error falls like k^-3 (the kinematic error
+// of the second-order field in each piece) until the mesh error is reached.
+TEST(Statics, HeavyElasticaConvergesForEveryFrameCount) {
+    BeamSection s;
+    s.massPerLength = 1;
+    s.bendingStiffness = 1;
+    for (double q : {3.0, 10.0, 30.0}) {
+        const reference::HeavyElasticaSolution exact = reference::heavyElastica(1, q, 1);
+        ASSERT_TRUE(exact.converged);
+        std::vector<double> errors;
+        for (int k : {1, 2, 4, 8, 16}) {
+            BeamOptions o;
+            o.length = 1;
+            o.numElements = 16;
+            o.floatingFrames = k;
+            o.divergenceLimit = 100;
+            const SimTK::Vec3 g(0, -q, 0);
+            Cantilever c(s, o, &g);
+            SimTK::State st = c.system.realizeTopology();
+            BeamSubsystem::StaticSolution sol;
+            ASSERT_NO_THROW(sol = c.beams.solveStaticEquilibrium(st)) << "q " << q << " k " << k;
+            EXPECT_TRUE(sol.converged);
+            EXPECT_TRUE(sol.stable) << "q " << q << " k " << k;
+            EXPECT_LE(sol.residual, 1e-7 * sol.loadScale); // round-off of short pieces
+            c.system.realize(st, SimTK::Stage::Position);
+            const SimTK::Vec3 tip = c.beam->findPointLocationInGround(st, 1.0);
+            // The tip deflection's error (as in the tip-load table), and the
+            // tip's distance from the exact one.
+            const double err = std::abs(tip[1] - exact.tipY);
+            errors.push_back(err);
+            std::printf("q = %4.0f k = %2d: tip (%.6f, %.6f) exact (%.6f, %.6f), deflection error "
+                        "%.2e, distance %.2e L; %d steps, %d iterations, lambda_min %.3e\n",
+                        q, k, tip[0], tip[1], exact.tipX, exact.tipY, err / -exact.tipY,
+                        std::hypot(tip[0] - exact.tipX, tip[1] - exact.tipY),
+                        sol.continuationSteps, sol.iterations, sol.smallestStiffnessEigenvalue);
+        }
+        // k = 16: the deflection within 1e-3 at q <= 30.
+        EXPECT_LT(errors[4], 1e-3 * -exact.tipY) << "q " << q;
+        // The order between k = 4 and 16: about 3.
+        const double order = std::log2(errors[2] / errors[4]) / 2;
+        EXPECT_GT(order, 2.5) << "q " << q;
+        EXPECT_LT(order, 3.5) << "q " << q;
+    }
+}
+
+// The tip-loaded elastica from PL^2/EI = 0.25 to 10, k = 1 ... 16: every
+// solve converges on the physical branch: the split beam overstates the
+// deflection (the second-order field's foreshortening is only quadratic) and
+// the tip's deflection converges from above, monotonically in k.
+TEST(Statics, TipLoadedElasticaConvergesFromAboveForEveryLoad) {
+    for (double load : {0.25, 1.0, 3.0, 5.0, 10.0}) {
+        const reference::ElasticaTip exact = reference::elasticaTip(load);
+        double previous = std::numeric_limits<double>::infinity();
+        for (int k : {1, 2, 4, 8, 16}) {
+            test::TipLoadedEquilibrium r;
+            ASSERT_NO_THROW(r = test::solveTipLoadedCantilever(load, k, 16))
+                << "load " << load << " k " << k;
+            EXPECT_TRUE(r.solution.stable);
+            const double err = r.deflection - exact.deflection;
+            std::printf("PL2/EI = %5.2f k = %2d: v/L %.6f exact %.6f (error %+.3e), %d steps, "
+                        "%d iterations\n",
+                        load, k, r.deflection, exact.deflection, err, r.solution.continuationSteps,
+                        r.solution.iterations);
+            EXPECT_GT(err, 0) << "load " << load << " k " << k;
+            EXPECT_LT(err, previous) << "load " << load << " k " << k;
+            previous = err;
+        }
+    }
+}
+
+// A snap-through followed past its limit points: a von Mises truss (two
+// springs k from supports at (L -+ a, -h) to the tip of a long, soft
+// cantilever, which adds the lateral stiffness k_b = 3 EI / L^3 and keeps the
+// apex moving along y to O(w^2 / L); L = 100 a, so that the tension the
+// springs put in the beam as its tip shortens, about 2 k (3/5) w^2 / L,
+// stiffens it by only 1 % of k_b) under a dead load P = 1.5 P_lim pushing
+// the apex down. Reference: P(w) = P_Mises(w) + k_b w (reference/
+// MisesTruss.h). The path turns at the upper limit point, runs through the
+// unstable branch, turns again at the lower one and reaches the inverted,
+// stable equilibrium.
+TEST(Statics, SnapThroughOfAMisesTrussIsFollowedPastItsLimitPoints) {
+    const double L = 100, kb = 2.0;
+    const reference::MisesTruss truss{1.0, 0.2, 1000.0};
+    auto total = [&](double w) { return truss.load(w) + kb * w; };
+    // The reference's upper limit load (dP/dw = 0 on (0, h), by bisection)
+    // and the inverted equilibrium under P (P(w) = P on (2h, 1)).
+    auto bisect = [](const std::function<double(double)>& f, double lo, double hi) {
+        for (int i = 0; i < 200; ++i) {
+            const double mid = 0.5 * (lo + hi);
+            (f(lo) * f(mid) <= 0 ? hi : lo) = mid;
+        }
+        return 0.5 * (lo + hi);
+    };
+    const double wLim = bisect([&](double w) { return truss.loadSlope(w) + kb; }, 0.0, truss.h);
+    const double Plim = total(wLim);
+    const double P = 1.5 * Plim;
+    const double wRef = bisect([&](double w) { return total(w) - P; }, 2 * truss.h, 1.0);
+
+    SimTK::MultibodySystem system;
+    SimTK::SimbodyMatterSubsystem matter(system);
+    SimTK::GeneralForceSubsystem forces(system);
+    BeamSubsystem beams(system);
+    SimTK::MobilizedBody::Weld base(
+        matter.Ground(), SimTK::Transform(),
+        SimTK::Body::Rigid(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::Inertia(1))),
+        SimTK::Transform());
+    BeamSection s;
+    s.massPerLength = 1;
+    s.bendingStiffness = kb * L * L * L / 3;
+    BeamOptions o;
+    o.length = L;
+    o.numElements = 8;
+    o.divergenceLimit = L;
+    Beam beam(beams, base, SimTK::Transform(), s, o);
+    SimTK::MobilizedBody::Free apex(
+        matter.Ground(), SimTK::Transform(SimTK::Vec3(L, 0, 0)),
+        SimTK::Body::Rigid(SimTK::MassProperties(1e-3, SimTK::Vec3(0), SimTK::Inertia(1e-6))),
+        SimTK::Transform());
+    beam.carry(apex, L);
+    const double l0 = truss.naturalLength();
+    SimTK::Force::TwoPointLinearSpring(forces, matter.Ground(),
+                                       SimTK::Vec3(L - truss.a, -truss.h, 0), apex,
+                                       SimTK::Vec3(0), truss.k, l0);
+    SimTK::Force::TwoPointLinearSpring(forces, matter.Ground(),
+                                       SimTK::Vec3(L + truss.a, -truss.h, 0), apex,
+                                       SimTK::Vec3(0), truss.k, l0);
+    SimTK::Force::ConstantForce(forces, apex, SimTK::Vec3(0), SimTK::Vec3(0, -P, 0));
+    SimTK::State st = system.realizeTopology();
+    const BeamSubsystem::StaticSolution sol = beams.solveStaticEquilibrium(st);
+    system.realize(st, SimTK::Stage::Position);
+    const double w = -beam.getTipDeflection(st);
+    std::printf("P_lim %.6f N at w = %.6f m; under 1.5 P_lim: w %.6f m, reference %.6f m; "
+                "%d steps, %d iterations, %d limit points at lambda",
+                Plim, wLim, w, wRef, sol.continuationSteps, sol.iterations, sol.limitPoints);
+    for (double l : sol.limitPointLoadFractions)
+        std::printf(" %.5f", l);
+    std::printf(" (reference %.5f, %.5f), lambda_min %.3e\n", 1 / 1.5,
+                total(bisect([&](double v) { return truss.loadSlope(v) + kb; }, truss.h,
+                             2 * truss.h)) / P,
+                sol.smallestStiffnessEigenvalue);
+    EXPECT_NEAR(w, wRef, 1e-3 * wRef);
+    EXPECT_TRUE(sol.stable);
+    ASSERT_EQ(sol.limitPoints, 2);
+    EXPECT_NEAR(sol.limitPointLoadFractions[0] * P, Plim, 1e-2 * Plim);
+}
+
+// The equilibrium's stability: the smallest eigenvalue of -dqdd/dq at rest
+// is the squared first clamped frequency of the unloaded cantilever
+// ((1.8751)^4 EI / rho L^4, mesh error aside), falls under an axial
+// compression and turns negative above the buckling load
+// P_cr = pi^2 EI / 4 L^2: the straight column is then an equilibrium, but
+// an unstable one, and is reported so.
+TEST(Statics, StabilityOfTheEquilibriumIsReported) {
+    auto column = [](double P) {
+        SimTK::MultibodySystem system;
+        SimTK::SimbodyMatterSubsystem matter(system);
+        SimTK::GeneralForceSubsystem forces(system);
+        BeamSubsystem beams(system);
+        SimTK::MobilizedBody::Weld base(
+            matter.Ground(), SimTK::Transform(),
+            SimTK::Body::Rigid(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::Inertia(1))),
+            SimTK::Transform());
+        BeamSection s;
+        s.massPerLength = 1;
+        s.bendingStiffness = 1;
+        BeamOptions o;
+        o.length = 1;
+        o.numElements = 16;
+        Beam beam(beams, base, SimTK::Transform(), s, o);
+        SimTK::MobilizedBody::Free tip(
+            matter.Ground(), SimTK::Transform(SimTK::Vec3(1, 0, 0)),
+            SimTK::Body::Rigid(SimTK::MassProperties(1e-9, SimTK::Vec3(0), SimTK::Inertia(1e-12))),
+            SimTK::Transform());
+        beam.carry(tip, 1.0);
+        SimTK::Force::ConstantForce(forces, tip, SimTK::Vec3(0), SimTK::Vec3(-P, 0, 0));
+        SimTK::State st = system.realizeTopology();
+        return beams.solveStaticEquilibrium(st);
+    };
+    const double Pcr = M_PI * M_PI / 4;
+    const BeamSubsystem::StaticSolution free = column(0), below = column(0.5 * Pcr),
+                                        above = column(2 * Pcr);
+    const double w1 = std::pow(1.8751040687, 2);
+    std::printf("lambda_min: unloaded %.6f (omega_1^2 = %.6f), 0.5 P_cr %.4f, 2 P_cr %.4f\n",
+                free.smallestStiffnessEigenvalue, w1 * w1, below.smallestStiffnessEigenvalue,
+                above.smallestStiffnessEigenvalue);
+    EXPECT_NEAR(free.smallestStiffnessEigenvalue, w1 * w1, 1e-4 * w1 * w1);
+    EXPECT_TRUE(free.stable);
+    EXPECT_TRUE(below.stable);
+    EXPECT_LT(below.smallestStiffnessEigenvalue, free.smallestStiffnessEigenvalue);
+    EXPECT_FALSE(above.stable);
+    EXPECT_LT(above.smallestStiffnessEigenvalue, 0);
+}
+
+// Bad input to the static solve, one test per rule; a model without loads.
+TEST(Statics, BadInputIsRefusedAndNoLoadNeedsNoStep) {
+    BeamSection s;
+    s.massPerLength = 1;
+    s.bendingStiffness = 1;
+    BeamOptions o;
+    o.length = 1;
+    o.numElements = 8;
+    o.floatingFrames = 4;
+    const SimTK::Vec3 g(0, -30, 0);
+    Cantilever c(s, o, &g);
+    SimTK::State st = c.system.realizeTopology();
+    std::string e = errorOf([&] { c.beams.solveStaticEquilibrium(st, 0.0); });
+    EXPECT_NE(e.find("tolerance must be positive and finite, got 0"), std::string::npos) << e;
+    e = errorOf([&] { c.beams.solveStaticEquilibrium(st, 1e-10, 0); });
+    EXPECT_NE(e.find("maxIterations must be >= 1, got 0"), std::string::npos) << e;
+    SimTK::State bad = st;
+    bad.updZ()[0] = std::nan("");
+    e = errorOf([&] { c.beams.solveStaticEquilibrium(bad); });
+    EXPECT_NE(e.find("not finite"), std::string::npos) << e;
+    // Without loads the start is the equilibrium: no step, no iteration.
+    SimTK::State unloaded = c.system.realizeTopology();
+    c.gravity->disable(unloaded);
+    const BeamSubsystem::StaticSolution none = c.beams.solveStaticEquilibrium(unloaded);
+    EXPECT_TRUE(none.converged);
+    EXPECT_EQ(none.loadScale, 0.0);
+    EXPECT_EQ(none.continuationSteps, 0);
+    EXPECT_TRUE(none.stable);
 }

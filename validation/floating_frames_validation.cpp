@@ -6,11 +6,18 @@
 // The reference is the elastica by shooting (tests/reference/Elastica.h;
 // Bisshopp & Drucker 1945 tabulate it: v/L = 0.30172 at PL^2/EI = 1).
 //
+// Statics at the extremes ("statics"): the heavy elastica (own weight,
+// q = rho g L^3 / EI = 3, 10, 30, against tests/reference/HeavyElastica.h)
+// and the tip-loaded elastica (PL^2/EI = 0.25 ... 10), k = 1 ... 16 frames,
+// by the continuation solve: converged or not, errors, continuation steps,
+// Newton iterations, wall times.
+//
 // Writes OUT/floating_frames.json for make_floating_frames.py.
 // Usage: floating_frames_validation [--out DIR]
 #include "TipLoadedCantilever.h"
 #include "harness/Signals.h"
 #include "reference/Elastica.h"
+#include "reference/HeavyElastica.h"
 
 #include <chrono>
 #include <cmath>
@@ -87,6 +94,87 @@ int main(int argc, char** argv) {
                                     {"wall_s", num10(r.wall)}});
             }
         }
+        // Statics at the extremes: every solve of both tables, k up to 16.
+        // (Separate arrays: inserting into an ordered_json moves its members.)
+        Json heavy = Json::array(), tipLoad = Json::array();
+        std::printf("Statics: heavy elastica (q = rho g L^3/EI) and tip load, n = 16, "
+                    "continuation solve\n");
+        std::printf("  %8s %7s %3s %10s %10s %11s %6s %6s %9s\n", "case", "load", "k", "tip y/L",
+                    "exact", "rel. err", "steps", "iter", "wall [s]");
+        auto record = [&](Json& table, const char* name, double load, int k, bool ok,
+                          double value, double exact, const flexbeam::BeamSubsystem::StaticSolution& sol,
+                          double wall, const std::string& error) {
+            const double err = ok ? std::abs(value - exact) / std::abs(exact) : NAN;
+            std::printf("  %8s %7.2f %3d %10.6f %10.6f %11.3e %6d %6d %9.4f%s\n", name, load, k,
+                        value, exact, err, sol.continuationSteps, sol.iterations, wall,
+                        ok ? "" : ("  FAILED: " + error).c_str());
+            Json row = {{"load", num10(load)},         {"pieces", k},
+                        {"converged", ok},              {"value", num10(value)},
+                        {"exact", num10(exact)},        {"relative_error", num10(err)},
+                        {"continuation_steps", sol.continuationSteps},
+                        {"newton_iterations", sol.iterations},
+                        {"stable", sol.stable},         {"wall_s", num10(wall)}};
+            if (!ok)
+                row["error"] = error;
+            table.push_back(row);
+        };
+        for (double q : {3.0, 10.0, 30.0}) {
+            const flexbeam::reference::HeavyElasticaSolution exact =
+                flexbeam::reference::heavyElastica(1, q, 1);
+            for (int k : {1, 2, 4, 8, 16}) {
+                const auto t0 = std::chrono::steady_clock::now();
+                SimTK::MultibodySystem system;
+                SimTK::SimbodyMatterSubsystem matter(system);
+                SimTK::GeneralForceSubsystem forces(system);
+                SimTK::Force::Gravity(forces, matter, SimTK::Vec3(0, -q, 0));
+                flexbeam::BeamSubsystem beams(system);
+                SimTK::MobilizedBody::Weld base(
+                    matter.Ground(), SimTK::Transform(),
+                    SimTK::Body::Rigid(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::Inertia(1))),
+                    SimTK::Transform());
+                flexbeam::BeamSection section;
+                section.massPerLength = 1;
+                section.bendingStiffness = 1;
+                flexbeam::BeamOptions o;
+                o.length = 1;
+                o.numElements = 16;
+                o.floatingFrames = k;
+                o.divergenceLimit = 100;
+                flexbeam::Beam beam(beams, base, SimTK::Transform(), section, o);
+                SimTK::State st = system.realizeTopology();
+                flexbeam::BeamSubsystem::StaticSolution sol;
+                std::string error;
+                double y = NAN;
+                try {
+                    sol = beams.solveStaticEquilibrium(st);
+                    system.realize(st, SimTK::Stage::Position);
+                    y = beam.findPointLocationInGround(st, 1.0)[1];
+                } catch (const std::exception& e) {
+                    error = e.what();
+                }
+                const double wall =
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                record(heavy, "heavy", q, k, error.empty(), y, exact.tipY, sol, wall, error);
+            }
+        }
+        for (double load : {0.25, 1.0, 3.0, 5.0, 10.0}) {
+            const flexbeam::reference::ElasticaTip exact = flexbeam::reference::elasticaTip(load);
+            for (int k : {1, 2, 4, 8, 16}) {
+                const auto t0 = std::chrono::steady_clock::now();
+                flexbeam::test::TipLoadedEquilibrium e;
+                std::string error;
+                try {
+                    e = flexbeam::test::solveTipLoadedCantilever(load, k, 16);
+                } catch (const std::exception& ex) {
+                    error = ex.what();
+                }
+                const double wall =
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                record(tipLoad, "tip load", load, k, error.empty(), e.deflection, exact.deflection,
+                       e.solution, wall, error);
+            }
+        }
+        j["statics"] = {{"heavy_elastica", heavy}, {"tip_load", tipLoad}};
         flexbeam::validation::writeJson(std::filesystem::path(out) / "floating_frames.json", j);
         return 0;
     } catch (const std::exception& e) {

@@ -157,6 +157,68 @@ def main():
     if speedups:
         entry["arm_speedup_large_amplitude"] = min(v["speedup"] for v in speedups.values())
     publish(out, L, "floating_frames", entry)
+
+    # Statics at the extremes: every solve of the heavy-elastica and
+    # tip-load tables, k up to 16, by the continuation solve.
+    st = ff.get("statics")
+    if st:
+        S = ["", "## Statics at the extremes: the continuation solve", ""]
+        S.append(
+            "`BeamSubsystem::solveStaticEquilibrium` follows the load path from the unloaded "
+            "beam (pseudo-arclength continuation of H(x, lambda) = a(x) - (1 - lambda) a(x0), "
+            "passing limit points, Newton at the full load; converged on the step or on the "
+            "residual relative to the load scale). Cantilever L = 1 m, EI = 1 N m^2, "
+            "rho = 1 kg/m, n = 16 elements, k floating frames. **Heavy elastica** (own "
+            "weight, q = rho g L^3 / EI, `Force::Gravity`) against a shooting solution of "
+            "EI theta'' = q (L - s) cos theta, and **tip load** (PL^2/EI) against the "
+            "elastica: relative error of the tip deflection, continuation steps / Newton "
+            "iterations.\n")
+        failed = 0
+        for name, key, unit in (("heavy elastica", "heavy_elastica", "q"),
+                                ("tip load", "tip_load", "PL^2/EI")):
+            rows = st[key]
+            ks_s = sorted({r["pieces"] for r in rows})
+            loads_s = sorted({r["load"] for r in rows})
+            by_s = {(r["load"], r["pieces"]): r for r in rows}
+            S.append(f"| {name}, {unit} | " + " | ".join(f"k = {k}" for k in ks_s) + " |")
+            S.append("|---" * (len(ks_s) + 1) + "|")
+            for p in loads_s:
+                cells = []
+                for k in ks_s:
+                    r = by_s[(p, k)]
+                    if not r["converged"]:
+                        failed += 1
+                        cells.append("FAILED")
+                    else:
+                        cells.append(f"{r['relative_error']:.2e} ({r['continuation_steps']}/"
+                                     f"{r['newton_iterations']})")
+                S.append(f"| {p:g} | " + " | ".join(cells) + " |")
+            S.append("")
+        heavy16 = [r["relative_error"] for r in st["heavy_elastica"]
+                   if r["pieces"] == 16 and r["load"] <= 30 and r["converged"]]
+        tip16 = [r["relative_error"] for r in st["tip_load"] if r["pieces"] == 16 and r["converged"]]
+        walls = [r["wall_s"] for key in ("heavy_elastica", "tip_load") for r in st[key]]
+        S.append(
+            f"Failed solves: {failed} of {len(walls)}. Largest error at k = 16: "
+            f"{max(heavy16):.2e} (heavy elastica, q <= 30; goal <= 1e-3), {max(tip16):.2e} "
+            f"(tip load, PL^2/EI <= 10). Every solve took {min(walls):.3f}-{max(walls):.2f} s "
+            "on this machine. Unsplit (k = 1) the second-order beam answers the linear "
+            "deflection (3.75 L below the root at q = 30: far outside its range, README "
+            "'Limits'); the errors fall like k^-3 from k = 2.\n")
+        publish(out, S, "statics", {
+            "failed_solves": failed,
+            "solves": len(walls),
+            "heavy_max_rel_error_k16": max(heavy16),
+            "tip_load_max_rel_error_k16": max(tip16),
+            "heavy_elastica": [{k: r[k] for k in ("load", "pieces", "converged", "relative_error",
+                                                  "continuation_steps", "newton_iterations")}
+                               for r in st["heavy_elastica"]],
+            "tip_load": [{k: r[k] for k in ("load", "pieces", "converged", "relative_error",
+                                            "continuation_steps", "newton_iterations")}
+                         for r in st["tip_load"]],
+        })
+        print(f"statics: {failed} failed solves of {len(walls)}; heavy elastica error at k = 16 "
+              f"{max(heavy16):.2e} (goal <= 1e-3)")
     print("floating frames: elastica error at k = 8: " + ", ".join(
         f"{100 * by[(p, 8)]['tip_error']:.3f} % (PL2/EI {p:g})" for p in loads) +
         (f"; arm equal-accuracy speed-up (smaller of the two amplitudes): "

@@ -6,6 +6,8 @@
 #      chain and runs the flexible slider-crank           -> report.md, summary.json "links"
 #      and floating frames (large deflection) against the elastica and the
 #      chain at large amplitude                           -> summary.json "floating_frames"
+#      and the static solve at the extremes (heavy elastica, tip load, k = 1..16)
+#                                                          -> summary.json "statics"
 #   3. validates 3-D beams: rotating cantilever frequencies (Wright et al. 1982),
 #      hub radius and tip mass, propeller moment, spin-up droop
 #                                                          -> report.md, summary.json "beam3d"

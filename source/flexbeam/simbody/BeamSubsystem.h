@@ -112,26 +112,51 @@ public:
 
     /** What solveStaticEquilibrium() found. */
     struct StaticSolution {
-        bool converged = false;   ///< the last Newton step was below the tolerance
-        int iterations = 0;       ///< Newton iterations taken
-        double largestStep = 0;   ///< last step, in deflection scales (BeamOptions::deflectionScale)
+        bool converged = false;   ///< the equilibrium was found (always true on return)
+        int iterations = 0;       ///< Newton iterations taken, all continuation steps together
+        int continuationSteps = 0; ///< accepted steps along the load path (1: one full step)
+        int limitPoints = 0;      ///< turning points of the load passed (snap-through)
+        /** The load fraction lambda at each limit point passed, in order
+        (the vertex of a parabola through the neighbouring path points). */
+        std::vector<double> limitPointLoadFractions;
+        double largestStep = 0;   ///< last Newton step, in deflection scales (BeamOptions::deflectionScale)
         double residual = 0;      ///< largest beam acceleration left, m/s^2 or rad/s^2 (generalized)
+        double loadScale = 0;     ///< largest beam acceleration of the loads at the start (same units)
+        /** Smallest eigenvalue of the linearized static stiffness at the
+        equilibrium, 1/s^2: of -dqdd/dq at rest, which is M^-1 K_T (M the
+        coupled inertia, K_T the tangent stiffness): the squared frequency of
+        the softest static mode; negative: the equilibrium is unstable. */
+        double smallestStiffnessEigenvalue = 0;
+        bool stable = false;      ///< smallestStiffnessEigenvalue > 0
     };
     /** Static equilibrium of the beams: sets every beam's coordinates in
     @p state to those at which the beams' accelerations vanish at rest, with
     every rigid coordinate held as it is, every velocity zero and the
     carried bodies assembled on their sections, under the loads of the model
-    (gravity, forces on carried bodies, ...). Newton's method on the beams'
-    coordinates, starting from those in @p state, with a finite-difference
-    Jacobian of the exact coupled accelerations and a backtracking line
-    search; converged when the largest step is below @p tolerance deflection
-    scales (BeamOptions::deflectionScale, 1 % of L by default). Rigid
-    coordinates are not solved for: hold the bodies that are not carried
-    (Weld, locks) or accept that they are not in equilibrium. Cost per
-    iteration: one realization per beam coordinate. Throws
-    std::invalid_argument for a tolerance that is not positive or
-    maxIterations < 1, std::runtime_error naming the last step if it does
-    not converge. */
+    (gravity, forces on carried bodies, ...).
+
+    Method (README, "Large deflection"): load continuation from the
+    coordinates in @p state (x0, normally undeformed) by pseudo-arclength
+    path following of H(x, lambda) = a(x) - (1 - lambda) a(x0) = 0 from
+    lambda = 0 to 1, where a(x) are the beams' accelerations at rest (the
+    exact coupled ones); for inertia that does not change with the
+    deformation this is the load scaled by lambda. Tangent predictor,
+    Newton corrector with a finite-difference Jacobian, step control by the
+    corrector's convergence; it passes limit points where the load turns
+    back (snap-through), and ends with Newton's method at lambda = 1.
+    Converged when the largest Newton step is below @p tolerance deflection
+    scales (BeamOptions::deflectionScale, 1 % of L by default) or the
+    largest acceleration is below 1e-9 of the load scale. Rigid coordinates
+    are not solved for: hold the bodies that are not carried (Weld, locks)
+    or accept that they are not in equilibrium. Cost per Jacobian: one
+    realization per beam coordinate. The stability of the equilibrium is
+    reported with it (StaticSolution::stable).
+
+    Throws std::invalid_argument for a tolerance that is not positive or
+    maxIterations < 1 (the Newton iterations of one corrector or of the
+    final solve), std::runtime_error saying at which load fraction lambda
+    the path was lost if no equilibrium is found (a load beyond what the
+    beams can carry, or the Newton corrector failing at the smallest step). */
     StaticSolution solveStaticEquilibrium(SimTK::State& state, double tolerance = 1e-10,
                                           int maxIterations = 50) const;
 
