@@ -378,3 +378,75 @@ TEST(Statics, BadInputIsRefusedAndNoLoadNeedsNoStep) {
     EXPECT_EQ(none.continuationSteps, 0);
     EXPECT_TRUE(none.stable);
 }
+
+// The range indicator: a heavy cantilever (q = rho g L^3 / EI) whose sections
+// turn by q/6 rad at the tip (unsplit, linear): off at q = 0.3 (no warning),
+// on at q = 3 (0.5 rad > 0.15 rad: one warning, with the time and the
+// suggested number of frames, and only one however often the state is
+// realized); the suggested k brings the split beam's equilibrium back
+// within the limit. The Measure gives the same number.
+TEST(RangeIndicator, WarnsOnceBeyondTheLimitAndTheSuggestedFramesBringItBack) {
+    BeamSection s;
+    s.massPerLength = 1;
+    s.bendingStiffness = 1;
+    auto solved = [&](double q, int k, std::string& warnings) {
+        BeamOptions o;
+        o.length = 1;
+        o.numElements = 16;
+        o.floatingFrames = k;
+        o.divergenceLimit = 100;
+        const SimTK::Vec3 g(0, -q, 0);
+        auto c = std::make_unique<Cantilever>(s, o, &g);
+        BeamMeasure rotation(c->beams, *c->beam, BeamMeasure::Quantity::LocalRotation);
+        SimTK::State st = c->system.realizeTopology();
+        testing::internal::CaptureStderr();
+        c->beams.solveStaticEquilibrium(st);
+        c->system.realize(st, SimTK::Stage::Report);
+        SimTK::State again = st;
+        again.updTime() = 1.5;
+        c->system.realize(again, SimTK::Stage::Acceleration);
+        warnings = testing::internal::GetCapturedStderr();
+        EXPECT_DOUBLE_EQ(rotation.getValue(st), c->beam->getLocalRotation(st));
+        return std::make_pair(c->beam->getLocalRotation(st), c->beam->getSuggestedFloatingFrames(st));
+    };
+    std::string w;
+    const auto [small, kSmall] = solved(0.3, 1, w);
+    EXPECT_NEAR(small, 0.05, 1e-3); // q L^3 / 6 EI
+    EXPECT_EQ(kSmall, 1);
+    EXPECT_EQ(w, "");
+    const auto [large, kLarge] = solved(3.0, 1, w);
+    EXPECT_NEAR(large, 0.5, 1e-3);
+    std::printf("warning: %s", w.c_str());
+    EXPECT_NE(w.find("beam 0 left the second-order field's accurate range at t = 0 s"),
+              std::string::npos) << w;
+    EXPECT_NE(w.find("floatingFrames = " + std::to_string(kLarge) + " (now 1)"), std::string::npos)
+        << w;
+    EXPECT_EQ(w.find("warning", w.find("warning") + 1), std::string::npos) << "warned twice: " << w;
+    EXPECT_GT(kLarge, 1);
+    const auto [split, kSplit] = solved(3.0, kLarge, w);
+    std::printf("q = 3: unsplit %.4f rad, suggested k = %d: %.4f rad (limit 0.15), suggests %d\n",
+                large, kLarge, split, kSplit);
+    EXPECT_LE(split, 0.15);
+    EXPECT_EQ(kSplit, kLarge);
+    EXPECT_EQ(w, "");
+}
+
+// Bad options of this file's features, one test per rule.
+TEST(RangeIndicator, BadOptionsNameTheParameter) {
+    BeamOptions o;
+    o.length = 1;
+    o.rangeLimit = 0;
+    std::string e = errorOf([&] { validateBeamOptions(o); });
+    EXPECT_NE(e.find("BeamOptions.rangeLimit"), std::string::npos) << e;
+    EXPECT_NE(e.find("be positive (infinity: no warning)"), std::string::npos) << e;
+    o.rangeLimit = std::nan("");
+    e = errorOf([&] { validateBeamOptions(o); });
+    EXPECT_NE(e.find("BeamOptions.rangeLimit"), std::string::npos) << e;
+    o.rangeLimit = std::numeric_limits<double>::infinity();
+    EXPECT_NO_THROW(validateBeamOptions(o));
+    o.inertia = static_cast<InertiaModel>(7);
+    e = errorOf([&] { validateBeamOptions(o); });
+    EXPECT_NE(e.find("BeamOptions.inertia"), std::string::npos) << e;
+    EXPECT_NE(e.find("be InertiaModel::Automatic, SecondOrder or ExactField"), std::string::npos)
+        << e;
+}

@@ -536,4 +536,29 @@ void BeamModel::buildModalBasis() {
     modal_ = detail::projectOperators(fe_, basis_, options_.linearDrag > 0);
 }
 
+double BeamModel::maxLocalRotation(const Eigen::VectorXd& x) const {
+    auto fe = [&](int i) {
+        return i < 0 ? 0.0 : (isReduced() ? basis_.row(i).dot(x) : x[i]);
+    };
+    double largest = 0;
+    for (int node = 1; node <= numElements(); ++node) {
+        const double psi = fe(dofIndex(node, Dof::Slope));
+        const double chi = fe(dofIndex(node, Dof::OutOfPlaneSlope));
+        largest = std::max(largest, std::sqrt(psi * psi + chi * chi));
+    }
+    return largest;
+}
+
+Eigen::Matrix<double, 2, Eigen::Dynamic> BeamModel::nodalSlopes(const Eigen::VectorXd& x) const {
+    const Eigen::VectorXd q = toFE(x);
+    Eigen::Matrix<double, 2, Eigen::Dynamic> a =
+        Eigen::Matrix<double, 2, Eigen::Dynamic>::Zero(2, numElements() + 1);
+    for (int node = 1; node <= numElements(); ++node) {
+        const int i = dofIndex(node, Dof::Slope), j = dofIndex(node, Dof::OutOfPlaneSlope);
+        a(0, node) = i >= 0 ? q[i] : 0.0;
+        a(1, node) = j >= 0 ? q[j] : 0.0;
+    }
+    return a;
+}
+
 } // namespace flexbeam

@@ -115,6 +115,14 @@ public:
     InertiaModel inertiaModel() const {
         return exact_ ? InertiaModel::ExactField : InertiaModel::SecondOrder;
     }
+    /** The largest rotation of a section relative to F at the nodes,
+    sqrt(psi^2 + chi^2) of the bending slopes (the range indicator of
+    BeamOptions::rangeLimit), rad, for generalized coordinates @p x.
+    O(n) (O(n k) with modal reduction), no allocation. */
+    double maxLocalRotation(const Eigen::VectorXd& x) const;
+    /** The bending slopes (psi, chi) at the nodes 0 ... n for generalized
+    coordinates @p x, rad (chi = 0 for a planar beam). */
+    Eigen::Matrix<double, 2, Eigen::Dynamic> nodalSlopes(const Eigen::VectorXd& x) const;
     /** The modal basis Phi (numDofs() x k, mass-normalized); empty if not reduced. */
     const Eigen::MatrixXd& modalBasis() const { return basis_; }
     /** Frequencies of the kept modes, rad/s (of the reference-spin stiffness

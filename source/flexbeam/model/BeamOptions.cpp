@@ -189,6 +189,9 @@ void validateBeamOptions(const BeamOptions& o) {
         requirePositive("BeamOptions.deflectionScale", o.deflectionScale, "m");
     if (!std::isnan(o.divergenceLimit))
         requirePositive("BeamOptions.divergenceLimit", o.divergenceLimit, "m");
+    if (!(o.rangeLimit > 0)) // NaN fails too; infinity switches the warning off
+        detail::rejectInput("BeamOptions.rangeLimit", o.rangeLimit, "rad",
+                            "be positive (infinity: no warning)");
     const ModalOptions& m = o.modal;
     if (m.enabled) {
         const int ne =

@@ -212,6 +212,14 @@ struct BeamOptions {
     longer describes the beam (the TLM above its critical spin rate, for
     instance, diverges). */
     double divergenceLimit = std::numeric_limits<double>::quiet_NaN();
+    /** The second-order field's range: the largest rotation of a section
+    relative to the beam's (each piece's) frame, rad; > 0 (infinity: no
+    warning). Default 0.15 rad, where the unsplit elastica's tip is about
+    1 % off (0.7 % at 0.12 rad, 10.5 % at 0.5 rad; the error grows like the
+    rotation's square). Beyond it flexbeam warns once per beam, with the
+    time and the number of floating frames that would bring it back
+    (Beam::getLocalRotation(), README "Limits"). */
+    double rangeLimit = 0.15;
     /** Optional modal reduction (default off: all FE DOFs). With
     floatingFrames > 1 it applies to each piece: numModes modes per piece (or
     every mode of a piece below cutoffFrequency), of the piece clamped in its

@@ -71,6 +71,23 @@ public:
     ...). getQ() and its kin concatenate the pieces' coordinates in piece
     order; getModel() is the first piece's. */
     ///@{
+    /** The range indicator: the largest rotation of a section relative to
+    its beam's frame (each piece's, if split), sqrt(psi^2 + chi^2) at the
+    nodes, rad (from Stage::Model). Beyond BeamOptions::rangeLimit the
+    second-order field's kinematic error (third order in this rotation)
+    is no longer small, and the subsystem warns once (std::cerr, with the
+    time and getSuggestedFloatingFrames()). BeamMeasure::Quantity::
+    LocalRotation is its Measure. */
+    double getLocalRotation(const SimTK::State& state) const;
+    /** The fewest floating frames (>= the current number, <= numElements)
+    in which no section of the current shape would turn by more than
+    BeamOptions::rangeLimit relative to its piece: the elements dealt out as
+    BeamOptions::floatingFrames does, the shape's nodal slopes relative to
+    the first frame. An estimate from this shape (the split beam's shape
+    differs from the unsplit one's at large rotation): check
+    getLocalRotation() again after splitting. numElements if even that is
+    not enough (then refine the mesh too). */
+    int getSuggestedFloatingFrames(const SimTK::State& state) const;
     /** Number of pieces (1 unless split into floating frames). */
     int getNumPieces() const;
     /** Piece @p i as a Beam handle of its own (0 <= i < getNumPieces()). */

@@ -32,6 +32,9 @@ public:
         case Quantity::MaxFibreStress:
             value = beam_.calcMaxFibreStress(s, method_).stress;
             return;
+        case Quantity::LocalRotation:
+            value = beam_.getLocalRotation(s);
+            return;
         default:
             break;
         }
@@ -57,7 +60,7 @@ public:
 
 private:
     bool isTip() const {
-        return quantity_ == Quantity::TipDeflection ||
+        return quantity_ == Quantity::TipDeflection || quantity_ == Quantity::LocalRotation ||
                quantity_ == Quantity::TipOutOfPlaneDeflection ||
                quantity_ == Quantity::TipTwist;
     }
@@ -91,6 +94,8 @@ std::string BeamMeasure::nameOf(Quantity q) {
         return "root torque (N m)";
     case Quantity::MaxFibreStress:
         return "maximum fibre stress (Pa)";
+    case Quantity::LocalRotation:
+        return "largest local rotation of a section (rad)";
     }
     return "?";
 }

@@ -31,7 +31,8 @@ public:
         RootBendingMoment,       ///< M_z(0), N m
         RootOutOfPlaneMoment,    ///< M_y(0), N m
         RootTorque,              ///< T(0), N m
-        MaxFibreStress           ///< max over the nodes of the fibre stress, Pa
+        MaxFibreStress,          ///< max over the nodes of the fibre stress, Pa
+        LocalRotation            ///< Beam::getLocalRotation(), the range indicator, rad
     };
     /** A measure of @p quantity of @p beam, owned by @p beams. */
     BeamMeasure(BeamSubsystem& beams, const Beam& beam, Quantity quantity,

@@ -136,6 +136,8 @@ int BeamSubsystem::Guts::addSplitBeam(BeamRecord record) {
         first += count;
     }
     beams_[pieces[0]].pieces = pieces;
+    for (std::size_t i = 1; i < pieces.size(); ++i)
+        beams_[pieces[i]].laterPiece = true;
     beams_[pieces[0]].pieceStart = starts;
     return pieces[0];
 }

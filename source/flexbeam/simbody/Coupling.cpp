@@ -504,6 +504,7 @@ int BeamSubsystem::Guts::realizeSubsystemAccelerationImpl(const State& s) const 
             zdot[zOffset_[b] + n + i] = qdd[i];
         }
     }
+    checkRange(s);
     return 0;
 }
 

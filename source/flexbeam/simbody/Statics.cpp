@@ -166,6 +166,12 @@ BeamSubsystem::StaticSolution BeamSubsystem::solveStaticEquilibrium(State& state
                                     std::to_string(maxIterations));
     const Guts& guts = getGuts();
     guts.getMultibodySystem().realize(state, Stage::Instance);
+    // No range warnings for the trial states; the solution is checked last.
+    struct RangeCheckOff {
+        const Guts& g;
+        explicit RangeCheckOff(const Guts& guts) : g(guts) { g.rangeCheckOff = true; }
+        ~RangeCheckOff() { g.rangeCheckOff = false; }
+    } rangeCheckOff(guts);
     RestState rest{*this, guts, state};
     LoadPath path{rest, rest.coordinates(), {}, {}};
     const int n = int(path.x0.size());
@@ -379,7 +385,8 @@ BeamSubsystem::StaticSolution BeamSubsystem::solveStaticEquilibrium(State& state
     } else {
         out.stable = true;
     }
-    rest.accelerations(x); // leave the State at the solution
+    guts.rangeCheckOff = false;
+    rest.accelerations(x); // leave the State at the solution (and check its range)
     return out;
 }
 

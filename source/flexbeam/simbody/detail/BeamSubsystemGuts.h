@@ -64,6 +64,10 @@ public:
         /** Models superseded by carry(), kept so that references handed out
         by Beam::getModel() stay valid. */
         std::vector<std::shared_ptr<const BeamModel>> superseded;
+        /** The range warning (BeamOptions::rangeLimit) was given for this
+        beam (for a split beam: on its first piece). */
+        mutable bool rangeWarned = false;
+        bool laterPiece = false; ///< a piece of a split beam other than its first
     };
     /** Kinematics of beam b's root frame F (Stage::Velocity). */
     struct RootKinematics {
@@ -139,6 +143,15 @@ public:
         return childPort(beams_[b].parent, beams_[b].childIndex);
     }
     /** The pieces of the Beam whose first piece is @p b ({b} if unsplit). */
+    /** The range indicator (RangeIndicator.cpp): the largest local
+    rotation over the pieces of beam @p b (rad), the number of floating
+    frames that would keep it within BeamOptions::rangeLimit, and the
+    once-per-beam warning, checked at Stage::Acceleration. */
+    double localRotation(const SimTK::State& s, int b) const;
+    int suggestFloatingFrames(const SimTK::State& s, int b) const;
+    void checkRange(const SimTK::State& s) const;
+    /** Off while the static solve evaluates trial states (Statics.cpp). */
+    mutable bool rangeCheckOff = false;
     std::vector<int> piecesOf(int b) const {
         return beams_[b].pieces.empty() ? std::vector<int>{b} : beams_[b].pieces;
     }

@@ -1,0 +1,91 @@
+// The range indicator of the second-order field (BeamOptions::rangeLimit):
+// how far each beam's sections turn relative to its (each piece's) frame,
+// the number of floating frames that would bring that back within the
+// limit, and the warning given once per beam when it is passed.
+#include "flexbeam/simbody/Beam.h"
+#include "flexbeam/simbody/detail/BeamSubsystemGuts.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+namespace flexbeam {
+
+using SimTK::State;
+
+double BeamSubsystem::Guts::localRotation(const State& s, int b) const {
+    double largest = 0;
+    for (int p : piecesOf(b))
+        largest = std::max(largest, beams_[p].model->maxLocalRotation(q(s, p)));
+    return largest;
+}
+
+int BeamSubsystem::Guts::suggestFloatingFrames(const State& s, int b) const {
+    const std::vector<int> pieces = piecesOf(b);
+    const BeamOptions& o = beams_[b].options;
+    const double limit = o.rangeLimit;
+    // The slopes (psi, chi) at every node of the whole beam relative to the
+    // first piece's frame: each piece's own, plus the rotation of its frame
+    // (the previous pieces' tip slopes, added as small-angle vectors).
+    std::vector<Eigen::Vector2d> theta{Eigen::Vector2d::Zero()};
+    Eigen::Vector2d frame = Eigen::Vector2d::Zero();
+    for (int p : pieces) {
+        const Eigen::Matrix<double, 2, Eigen::Dynamic> a =
+            beams_[p].model->nodalSlopes(q(s, p));
+        for (int node = 1; node < a.cols(); ++node)
+            theta.push_back(frame + a.col(node));
+        frame += a.col(a.cols() - 1);
+    }
+    const int ne = int(theta.size()) - 1;
+    // The fewest pieces (elements dealt out as BeamOptions::floatingFrames
+    // does) in which no section turns by more than the limit relative to its
+    // piece's root.
+    for (int k = int(pieces.size()); k <= ne; ++k) {
+        double worst = 0;
+        int first = 0;
+        for (int i = 0; i < k; ++i) {
+            const int count = ne / k + (i < ne % k ? 1 : 0);
+            for (int node = first + 1; node <= first + count; ++node)
+                worst = std::max(worst, (theta[node] - theta[first]).norm());
+            first += count;
+        }
+        if (worst <= limit)
+            return k;
+    }
+    return ne;
+}
+
+void BeamSubsystem::Guts::checkRange(const State& s) const {
+    if (rangeCheckOff)
+        return;
+    for (int b = 0; b < numBeams(); ++b) {
+        const BeamRecord& r = beams_[b];
+        // Each beam as the user made it: a split beam once, on its first piece.
+        if (r.laterPiece || r.rangeWarned || !std::isfinite(r.options.rangeLimit))
+            continue;
+        const double rotation = localRotation(s, b);
+        if (!(rotation > r.options.rangeLimit))
+            continue;
+        r.rangeWarned = true;
+        const int k = int(piecesOf(b).size());
+        std::ostringstream os;
+        os << "flexbeam: warning: beam " << b << " left the second-order field's accurate range at t = "
+           << s.getTime() << " s: a section turns by " << rotation
+           << " rad relative to its frame, beyond BeamOptions::rangeLimit = "
+           << r.options.rangeLimit << " rad (the kinematic error grows like its square); "
+           << "floatingFrames = " << suggestFloatingFrames(s, b) << " (now " << k
+           << ") would bring this shape back within it (README, 'Limits'). Given once per beam.\n";
+        std::cerr << os.str();
+    }
+}
+
+double Beam::getLocalRotation(const State& state) const {
+    return guts_->localRotation(state, index_);
+}
+
+int Beam::getSuggestedFloatingFrames(const State& state) const {
+    return guts_->suggestFloatingFrames(state, index_);
+}
+
+} // namespace flexbeam
