@@ -10,6 +10,7 @@ Umbrella header: the whole public API of flexbeam, layer by layer (README,
 #include "flexbeam/simbody/Beam.h"
 #include "flexbeam/simbody/BeamMeasure.h"
 #include "flexbeam/simbody/BeamSubsystem.h"
+#include "flexbeam/simbody/SimbodyEigen.h"
 // The tools around runs.
 #include "flexbeam/runs/HistoryRecorder.h"
 #include "flexbeam/runs/Integrators.h"

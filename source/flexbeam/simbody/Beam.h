@@ -85,8 +85,9 @@ public:
     BeamOptions::floatingFrames does, the shape's nodal slopes relative to
     the first frame. An estimate from this shape (the split beam's shape
     differs from the unsplit one's at large rotation): check
-    getLocalRotation() again after splitting. numElements if even that is
-    not enough (then refine the mesh too). */
+    getLocalRotation() again after splitting. numElements + 1 if not even
+    one piece per element is enough (refine the mesh, or the shape is
+    beyond any split: an integration blowing up). */
     int getSuggestedFloatingFrames(const SimTK::State& state) const;
     /** Number of pieces (1 unless split into floating frames). */
     int getNumPieces() const;

@@ -53,7 +53,7 @@ int BeamSubsystem::Guts::suggestFloatingFrames(const State& s, int b) const {
         if (worst <= limit)
             return k;
     }
-    return ne;
+    return ne + 1; // not even one piece per element
 }
 
 void BeamSubsystem::Guts::checkRange(const State& s) const {
@@ -73,9 +73,18 @@ void BeamSubsystem::Guts::checkRange(const State& s) const {
         os << "flexbeam: warning: beam " << b << " left the second-order field's accurate range at t = "
            << s.getTime() << " s: a section turns by " << rotation
            << " rad relative to its frame, beyond BeamOptions::rangeLimit = "
-           << r.options.rangeLimit << " rad (the kinematic error grows like its square); "
-           << "floatingFrames = " << suggestFloatingFrames(s, b) << " (now " << k
-           << ") would bring this shape back within it (README, 'Limits'). Given once per beam.\n";
+           << r.options.rangeLimit << " rad (the kinematic error grows like its square); ";
+        const int suggested = suggestFloatingFrames(s, b);
+        int elements = 0;
+        for (int p : piecesOf(b))
+            elements += beams_[p].model->numElements();
+        if (suggested <= elements)
+            os << "floatingFrames = " << suggested << " (now " << k
+               << ") would bring this shape back within it";
+        else
+            os << "not even one floating frame per element would bring this shape back within "
+                  "it (refine the mesh, or the integration may be blowing up)";
+        os << " (README, 'Limits'). Given once per beam.\n";
         std::cerr << os.str();
     }
 }
