@@ -5,7 +5,9 @@
 // rho = 1 kg/m) clamped to a welded base, split into @p pieces floating
 // frames, with a small body carried at its tip loaded by a dead force P
 // along y_Ground, in equilibrium by BeamSubsystem::solveStaticEquilibrium.
-// Compare with reference/Elastica.h at PL^2/EI = P.
+// Compare with reference/Elastica.h at PL^2/EI = P. And the heavy
+// cantilever (the same beam under its own weight, q = rho g L^3 / EI, from
+// a Force::Gravity), against reference/HeavyElastica.h.
 
 #include "flexbeam/flexbeam.h"
 
@@ -52,6 +54,38 @@ inline TipLoadedEquilibrium solveTipLoadedCantilever(double load, int pieces, in
     r.deflection = beam.getTipDeflection(s);
     r.shortening = -beam.getTipAxialDisplacement(s);
     r.angle = beam.getTipSlope(s);
+    return r;
+}
+
+struct HeavyEquilibrium {
+    SimTK::Vec3 tip; ///< the tip's position in Ground, m (the root at the origin, along x)
+    BeamSubsystem::StaticSolution solution;
+};
+
+inline HeavyEquilibrium solveHeavyCantilever(double q, int pieces, int elements) {
+    SimTK::MultibodySystem system;
+    SimTK::SimbodyMatterSubsystem matter(system);
+    SimTK::GeneralForceSubsystem forces(system);
+    SimTK::Force::Gravity(forces, matter, SimTK::Vec3(0, -q, 0));
+    BeamSubsystem beams(system);
+    SimTK::MobilizedBody::Weld base(
+        matter.Ground(), SimTK::Transform(),
+        SimTK::Body::Rigid(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::Inertia(1))),
+        SimTK::Transform());
+    BeamSection section;
+    section.massPerLength = 1;
+    section.bendingStiffness = 1;
+    BeamOptions o;
+    o.length = 1;
+    o.numElements = elements;
+    o.floatingFrames = pieces;
+    o.divergenceLimit = 100; // the unsplit beam deflects as the linear one, far beyond L
+    Beam beam(beams, base, SimTK::Transform(), section, o);
+    SimTK::State s = system.realizeTopology();
+    HeavyEquilibrium r;
+    r.solution = beams.solveStaticEquilibrium(s);
+    system.realize(s, SimTK::Stage::Position);
+    r.tip = beam.findPointLocationInGround(s, 1.0);
     return r;
 }
 

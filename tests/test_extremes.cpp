@@ -159,29 +159,18 @@ TEST(Implicit, CPodesSettlesASplitDampedBeamToItsStaticEquilibrium) {
 // the physical branch, and the tip error falls like k^-3 (the kinematic error
 // of the second-order field in each piece) until the mesh error is reached.
 TEST(Statics, HeavyElasticaConvergesForEveryFrameCount) {
-    BeamSection s;
-    s.massPerLength = 1;
-    s.bendingStiffness = 1;
     for (double q : {3.0, 10.0, 30.0}) {
         const reference::HeavyElasticaSolution exact = reference::heavyElastica(1, q, 1);
         ASSERT_TRUE(exact.converged);
         std::vector<double> errors;
         for (int k : {1, 2, 4, 8, 16}) {
-            BeamOptions o;
-            o.length = 1;
-            o.numElements = 16;
-            o.floatingFrames = k;
-            o.divergenceLimit = 100;
-            const SimTK::Vec3 g(0, -q, 0);
-            Cantilever c(s, o, &g);
-            SimTK::State st = c.system.realizeTopology();
-            BeamSubsystem::StaticSolution sol;
-            ASSERT_NO_THROW(sol = c.beams.solveStaticEquilibrium(st)) << "q " << q << " k " << k;
+            test::HeavyEquilibrium h;
+            ASSERT_NO_THROW(h = test::solveHeavyCantilever(q, k, 16)) << "q " << q << " k " << k;
+            const BeamSubsystem::StaticSolution& sol = h.solution;
             EXPECT_TRUE(sol.converged);
             EXPECT_TRUE(sol.stable) << "q " << q << " k " << k;
             EXPECT_LE(sol.residual, 1e-7 * sol.loadScale); // round-off of short pieces
-            c.system.realize(st, SimTK::Stage::Position);
-            const SimTK::Vec3 tip = c.beam->findPointLocationInGround(st, 1.0);
+            const SimTK::Vec3& tip = h.tip;
             // The tip deflection's error (as in the tip-load table), and the
             // tip's distance from the exact one.
             const double err = std::abs(tip[1] - exact.tipY);
@@ -254,14 +243,6 @@ TEST(Statics, SnapThroughOfAMisesTrussIsFollowedPastItsLimitPoints) {
     const double P = 1.5 * Plim;
     const double wRef = bisect([&](double w) { return total(w) - P; }, 2 * truss.h, 1.0);
 
-    SimTK::MultibodySystem system;
-    SimTK::SimbodyMatterSubsystem matter(system);
-    SimTK::GeneralForceSubsystem forces(system);
-    BeamSubsystem beams(system);
-    SimTK::MobilizedBody::Weld base(
-        matter.Ground(), SimTK::Transform(),
-        SimTK::Body::Rigid(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::Inertia(1))),
-        SimTK::Transform());
     BeamSection s;
     s.massPerLength = 1;
     s.bendingStiffness = kb * L * L * L / 3;
@@ -269,24 +250,24 @@ TEST(Statics, SnapThroughOfAMisesTrussIsFollowedPastItsLimitPoints) {
     o.length = L;
     o.numElements = 8;
     o.divergenceLimit = L;
-    Beam beam(beams, base, SimTK::Transform(), s, o);
+    Cantilever c(s, o, nullptr);
     SimTK::MobilizedBody::Free apex(
-        matter.Ground(), SimTK::Transform(SimTK::Vec3(L, 0, 0)),
+        c.matter.Ground(), SimTK::Transform(SimTK::Vec3(L, 0, 0)),
         SimTK::Body::Rigid(SimTK::MassProperties(1e-3, SimTK::Vec3(0), SimTK::Inertia(1e-6))),
         SimTK::Transform());
-    beam.carry(apex, L);
+    c.beam->carry(apex, L);
     const double l0 = truss.naturalLength();
-    SimTK::Force::TwoPointLinearSpring(forces, matter.Ground(),
+    SimTK::Force::TwoPointLinearSpring(c.forces, c.matter.Ground(),
                                        SimTK::Vec3(L - truss.a, -truss.h, 0), apex,
                                        SimTK::Vec3(0), truss.k, l0);
-    SimTK::Force::TwoPointLinearSpring(forces, matter.Ground(),
+    SimTK::Force::TwoPointLinearSpring(c.forces, c.matter.Ground(),
                                        SimTK::Vec3(L + truss.a, -truss.h, 0), apex,
                                        SimTK::Vec3(0), truss.k, l0);
-    SimTK::Force::ConstantForce(forces, apex, SimTK::Vec3(0), SimTK::Vec3(0, -P, 0));
-    SimTK::State st = system.realizeTopology();
-    const BeamSubsystem::StaticSolution sol = beams.solveStaticEquilibrium(st);
-    system.realize(st, SimTK::Stage::Position);
-    const double w = -beam.getTipDeflection(st);
+    SimTK::Force::ConstantForce(c.forces, apex, SimTK::Vec3(0), SimTK::Vec3(0, -P, 0));
+    SimTK::State st = c.system.realizeTopology();
+    const BeamSubsystem::StaticSolution sol = c.beams.solveStaticEquilibrium(st);
+    c.system.realize(st, SimTK::Stage::Position);
+    const double w = -c.beam->getTipDeflection(st);
     std::printf("P_lim %.6f N at w = %.6f m; under 1.5 P_lim: w %.6f m, reference %.6f m; "
                 "%d steps, %d iterations, %d limit points at lambda",
                 Plim, wLim, w, wRef, sol.continuationSteps, sol.iterations, sol.limitPoints);
@@ -310,29 +291,21 @@ TEST(Statics, SnapThroughOfAMisesTrussIsFollowedPastItsLimitPoints) {
 // an unstable one, and is reported so.
 TEST(Statics, StabilityOfTheEquilibriumIsReported) {
     auto column = [](double P) {
-        SimTK::MultibodySystem system;
-        SimTK::SimbodyMatterSubsystem matter(system);
-        SimTK::GeneralForceSubsystem forces(system);
-        BeamSubsystem beams(system);
-        SimTK::MobilizedBody::Weld base(
-            matter.Ground(), SimTK::Transform(),
-            SimTK::Body::Rigid(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::Inertia(1))),
-            SimTK::Transform());
         BeamSection s;
         s.massPerLength = 1;
         s.bendingStiffness = 1;
         BeamOptions o;
         o.length = 1;
         o.numElements = 16;
-        Beam beam(beams, base, SimTK::Transform(), s, o);
+        Cantilever c(s, o, nullptr);
         SimTK::MobilizedBody::Free tip(
-            matter.Ground(), SimTK::Transform(SimTK::Vec3(1, 0, 0)),
+            c.matter.Ground(), SimTK::Transform(SimTK::Vec3(1, 0, 0)),
             SimTK::Body::Rigid(SimTK::MassProperties(1e-9, SimTK::Vec3(0), SimTK::Inertia(1e-12))),
             SimTK::Transform());
-        beam.carry(tip, 1.0);
-        SimTK::Force::ConstantForce(forces, tip, SimTK::Vec3(0), SimTK::Vec3(-P, 0, 0));
-        SimTK::State st = system.realizeTopology();
-        return beams.solveStaticEquilibrium(st);
+        c.beam->carry(tip, 1.0);
+        SimTK::Force::ConstantForce(c.forces, tip, SimTK::Vec3(0), SimTK::Vec3(-P, 0, 0));
+        SimTK::State st = c.system.realizeTopology();
+        return c.beams.solveStaticEquilibrium(st);
     };
     const double Pcr = M_PI * M_PI / 4;
     const BeamSubsystem::StaticSolution free = column(0), below = column(0.5 * Pcr),

@@ -123,38 +123,17 @@ int main(int argc, char** argv) {
                 flexbeam::reference::heavyElastica(1, q, 1);
             for (int k : {1, 2, 4, 8, 16}) {
                 const auto t0 = std::chrono::steady_clock::now();
-                SimTK::MultibodySystem system;
-                SimTK::SimbodyMatterSubsystem matter(system);
-                SimTK::GeneralForceSubsystem forces(system);
-                SimTK::Force::Gravity(forces, matter, SimTK::Vec3(0, -q, 0));
-                flexbeam::BeamSubsystem beams(system);
-                SimTK::MobilizedBody::Weld base(
-                    matter.Ground(), SimTK::Transform(),
-                    SimTK::Body::Rigid(SimTK::MassProperties(1, SimTK::Vec3(0), SimTK::Inertia(1))),
-                    SimTK::Transform());
-                flexbeam::BeamSection section;
-                section.massPerLength = 1;
-                section.bendingStiffness = 1;
-                flexbeam::BeamOptions o;
-                o.length = 1;
-                o.numElements = 16;
-                o.floatingFrames = k;
-                o.divergenceLimit = 100;
-                flexbeam::Beam beam(beams, base, SimTK::Transform(), section, o);
-                SimTK::State st = system.realizeTopology();
-                flexbeam::BeamSubsystem::StaticSolution sol;
+                flexbeam::test::HeavyEquilibrium h;
                 std::string error;
-                double y = NAN;
                 try {
-                    sol = beams.solveStaticEquilibrium(st);
-                    system.realize(st, SimTK::Stage::Position);
-                    y = beam.findPointLocationInGround(st, 1.0)[1];
+                    h = flexbeam::test::solveHeavyCantilever(q, k, 16);
                 } catch (const std::exception& e) {
                     error = e.what();
                 }
                 const double wall =
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-                record(heavy, "heavy", q, k, error.empty(), y, exact.tipY, sol, wall, error);
+                record(heavy, "heavy", q, k, error.empty(), error.empty() ? h.tip[1] : NAN,
+                       exact.tipY, h.solution, wall, error);
             }
         }
         for (double load : {0.25, 1.0, 3.0, 5.0, 10.0}) {

@@ -43,7 +43,8 @@ public:
     /** Largest |entry| (0 for an empty or all-zero matrix). */
     double maxAbs() const;
 
-    /** Dense copy, for tests and small diagnostics only. */
+    /** Dense copy: for tests, diagnostics and set-up (never on the
+    right-hand-side path). */
     Eigen::MatrixXd toDense() const;
 
 private:

@@ -536,7 +536,7 @@ void BeamModel::buildModalBasis() {
     modal_ = detail::projectOperators(fe_, basis_, options_.linearDrag > 0);
 }
 
-double BeamModel::maxLocalRotation(const Eigen::VectorXd& x) const {
+double BeamModel::maxLocalRotation(const Eigen::Ref<const Eigen::VectorXd>& x) const {
     auto fe = [&](int i) {
         return i < 0 ? 0.0 : (isReduced() ? basis_.row(i).dot(x) : x[i]);
     };

@@ -119,7 +119,7 @@ public:
     sqrt(psi^2 + chi^2) of the bending slopes (the range indicator of
     BeamOptions::rangeLimit), rad, for generalized coordinates @p x.
     O(n) (O(n k) with modal reduction), no allocation. */
-    double maxLocalRotation(const Eigen::VectorXd& x) const;
+    double maxLocalRotation(const Eigen::Ref<const Eigen::VectorXd>& x) const;
     /** The bending slopes (psi, chi) at the nodes 0 ... n for generalized
     coordinates @p x, rad (chi = 0 for a planar beam). */
     Eigen::Matrix<double, 2, Eigen::Dynamic> nodalSlopes(const Eigen::VectorXd& x) const;

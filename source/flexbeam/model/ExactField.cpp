@@ -11,44 +11,15 @@ namespace flexbeam::detail {
 
 namespace {
 
-// (w1, w2, w3) rows of the FE shape functions at x (3 x numDofs).
+// (w1, w2, w3) rows of the FE shape functions at x (3 x numDofs): the
+// displacement rows of the section's.
 Eigen::Matrix<double, 3, Eigen::Dynamic> displacementRows(const BeamMesh& mesh, double x) {
-    Eigen::Matrix<double, 3, Eigen::Dynamic> N =
-        Eigen::Matrix<double, 3, Eigen::Dynamic>::Zero(3, mesh.numDofs());
-    const ElementShape sh = mesh.shapeAt(x);
-    for (int i = 0; i < 2; ++i)
-        if (sh.idx1[i] >= 0)
-            N(0, sh.idx1[i]) += sh.n1[i];
-    for (int i = 0; i < 4; ++i) {
-        if (sh.idx2[i] >= 0)
-            N(1, sh.idx2[i]) += sh.n2[i];
-        if (sh.idx3[i] >= 0)
-            N(2, sh.idx3[i]) += sh.n2[i];
-    }
-    return N;
+    return sectionRows(mesh, x).topRows<3>();
 }
 
-// Ds(x) = int_0^x (N2'^T N2' + N3'^T N3'), dense (exact: Gauss per element).
-Eigen::MatrixXd foreshorteningMatrix(const BeamMesh& mesh, double x) {
-    const int n = mesh.numDofs();
-    Eigen::MatrixXd D = Eigen::MatrixXd::Zero(n, n);
-    const std::vector<double>& nodes = mesh.nodes();
-    for (int e = 0; e < mesh.numElements() && nodes[e] < x; ++e) {
-        const double x0 = nodes[e], x1 = std::min(nodes[e + 1], x), h = 0.5 * (x1 - x0);
-        for (int g = 0; g < kGauss; ++g) {
-            const ElementShape sh = mesh.shapeAt(x0 + h * (1 + kGaussX[g]));
-            const double w = h * kGaussW[g];
-            for (const int* idx : {sh.idx2, sh.idx3})
-                for (int r = 0; r < 4; ++r) {
-                    if (idx[r] < 0)
-                        continue;
-                    for (int c = 0; c < 4; ++c)
-                        if (idx[c] >= 0)
-                            D(idx[r], idx[c]) += w * sh.dn2[r] * sh.dn2[c];
-                }
-        }
-    }
-    return D;
+// Ds(x), dense.
+Eigen::MatrixXd foreshortening(const BeamMesh& mesh, double x) {
+    return foreshorteningMatrix(mesh, x).toDense();
 }
 
 // The generalized form of FE rows and matrices: X Phi and Phi^T D Phi.
@@ -71,7 +42,7 @@ FieldBody bodyAt(const BeamMesh& mesh, bool ccm, const Projection& P, double sta
         S.bottomRows<2>().setZero();
     b.section.S = P.rows(S);
     if (ccm)
-        b.section.Ds = P.square(foreshorteningMatrix(mesh, station));
+        b.section.Ds = P.square(foreshortening(mesh, station));
     return b;
 }
 
@@ -112,7 +83,7 @@ ExactField buildExactField(const BeamMesh& mesh, const SectionProfile& profile,
             p.station = x;
             p.N = P.rows(displacementRows(mesh, x));
             if (ccm)
-                p.Ds = P.square(foreshorteningMatrix(mesh, x));
+                p.Ds = P.square(foreshortening(mesh, x));
             f.points.push_back(std::move(p));
             const Eigen::Vector3d j(s.polarInertiaPerLength, s.rotaryInertiaY,
                                     s.rotaryInertiaZ);
@@ -129,7 +100,7 @@ ExactField buildExactField(const BeamMesh& mesh, const SectionProfile& profile,
         p.station = tipX;
         p.N = P.rows(displacementRows(mesh, tipX));
         if (ccm)
-            p.Ds = P.square(foreshorteningMatrix(mesh, tipX));
+            p.Ds = P.square(foreshortening(mesh, tipX));
         f.points.push_back(std::move(p));
     }
     if (tipX >= from && tipBody.inertia.cwiseAbs().maxCoeff() > 0) {

@@ -160,23 +160,25 @@ AttachmentOps<BandMatrix> assembleAttachment(const BeamMesh& mesh, DeformationMo
                                              const AttachedBody& body) {
     AttachmentOps<BandMatrix> a;
     a.k = attachmentCoefficients(body);
-    const int n = mesh.numDofs();
     const double s = body.station;
     a.S = sectionRows(mesh, s);
-    if (model == DeformationModel::CCM) {
-        a.Ds = BandMatrix(n, mesh.halfBandwidth());
-        const std::vector<double>& nodes = mesh.nodes();
-        for (int e = 0; e < mesh.numElements() && nodes[e] < s; ++e) {
-            const double x0 = nodes[e], x1 = std::min(nodes[e + 1], s),
-                         h = 0.5 * (x1 - x0);
-            for (int g = 0; g < kGauss; ++g) {
-                const ElementShape eg = mesh.shapeAt(x0 + h * (1 + kGaussX[g]));
-                addOuter(a.Ds, eg.idx2, eg.dn2, eg.idx2, eg.dn2, h * kGaussW[g]);
-                addOuter(a.Ds, eg.idx3, eg.dn2, eg.idx3, eg.dn2, h * kGaussW[g]);
-            }
+    if (model == DeformationModel::CCM)
+        a.Ds = foreshorteningMatrix(mesh, s);
+    return a;
+}
+
+BandMatrix foreshorteningMatrix(const BeamMesh& mesh, double s) {
+    BandMatrix Ds(mesh.numDofs(), mesh.halfBandwidth());
+    const std::vector<double>& nodes = mesh.nodes();
+    for (int e = 0; e < mesh.numElements() && nodes[e] < s; ++e) {
+        const double x0 = nodes[e], x1 = std::min(nodes[e + 1], s), h = 0.5 * (x1 - x0);
+        for (int g = 0; g < kGauss; ++g) {
+            const ElementShape eg = mesh.shapeAt(x0 + h * (1 + kGaussX[g]));
+            addOuter(Ds, eg.idx2, eg.dn2, eg.idx2, eg.dn2, h * kGaussW[g]);
+            addOuter(Ds, eg.idx3, eg.dn2, eg.idx3, eg.dn2, h * kGaussW[g]);
         }
     }
-    return a;
+    return Ds;
 }
 
 void foldAttachment(SecondOrderInertia<BandMatrix>& t, const AttachmentCoefficients& k,

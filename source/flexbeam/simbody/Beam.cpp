@@ -63,8 +63,7 @@ Beam::Beam(BeamSubsystem& beams, const Beam& parent, double station,
     const auto [piece, local] = parent.locate(station);
     BeamSubsystem::Guts::BeamRecord record;
     record.section = section;
-    record.options = options;
-    record.model = std::make_shared<const BeamModel>(section, options);
+    record.options = options; // addChildBeam resolves the inertia and builds the model
     index_ = guts_->addChildBeam(piece, local, R_SF, std::move(record));
 }
 

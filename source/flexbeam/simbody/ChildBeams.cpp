@@ -51,12 +51,13 @@ int BeamSubsystem::Guts::addChildBeam(int parent, double station, const Rotation
     record.R_SF = R_SF;
     record.childIndex = int(p.children.size());
     // Beams clamped to beams, and the beams they are clamped to, use the
-    // exact field's inertia unless told otherwise (InertiaModel::Automatic).
+    // exact field's inertia unless told otherwise (InertiaModel::Automatic);
+    // the child's model is built here, with the inertia resolved.
     const bool parentAutomatic = p.options.inertia == InertiaModel::Automatic;
-    if (record.options.inertia == InertiaModel::Automatic) {
+    if (record.options.inertia == InertiaModel::Automatic)
         record.options.inertia = InertiaModel::ExactField;
+    if (!record.model)
         record.model = std::make_shared<const BeamModel>(record.section, record.options);
-    }
     if (parentAutomatic)
         p.options.inertia = InertiaModel::ExactField;
     record.planarChain = p.planarChain && p.model->isPlanar() && turnsAboutZ(R_SF);
@@ -126,7 +127,8 @@ int BeamSubsystem::Guts::addSplitBeam(BeamRecord record) {
         BeamRecord piece = record;
         piece.options = po;
         piece.section = record.section.slice(start, start + po.length);
-        piece.model = std::make_shared<const BeamModel>(piece.section, po);
+        if (i == 0) // the later pieces' models are built by addChildBeam
+            piece.model = std::make_shared<const BeamModel>(piece.section, po);
         const int index = i == 0 ? addBeam(std::move(piece))
                                  : addChildBeam(pieces.back(), beams_[pieces.back()].options.length,
                                                 Rotation(0.0, SimTK::ZAxis), std::move(piece));

@@ -15,9 +15,23 @@ namespace flexbeam {
 using SimTK::State;
 
 double BeamSubsystem::Guts::localRotation(const State& s, int b) const {
+    // Read in place from the State's z (checked at every Acceleration
+    // realization until the warning is given: no allocation).
+    const SimTK::Vector& z = getZ(s);
+    auto rotationOf = [&](int p) {
+        const BeamModel& m = *beams_[p].model;
+        const int n = m.numCoordinates();
+        if (z.hasContiguousData())
+            return m.maxLocalRotation(
+                Eigen::Map<const Eigen::VectorXd>(&z[zOffset_[p]], n));
+        return m.maxLocalRotation(q(s, p));
+    };
+    const std::vector<int>& pieces = beams_[b].pieces;
+    if (pieces.empty())
+        return rotationOf(b);
     double largest = 0;
-    for (int p : piecesOf(b))
-        largest = std::max(largest, beams_[p].model->maxLocalRotation(q(s, p)));
+    for (int p : pieces)
+        largest = std::max(largest, rotationOf(p));
     return largest;
 }
 

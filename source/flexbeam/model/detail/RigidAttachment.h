@@ -76,6 +76,10 @@ template <class Mat> struct AttachmentOps {
 /** S (6 x numDofs) of station @p s on @p mesh. */
 Eigen::Matrix<double, 6, Eigen::Dynamic> sectionRows(const BeamMesh& mesh, double s);
 
+/** The foreshortening matrix Ds(s) = int_0^s (N2'^T N2' + N3'^T N3') dx
+of station @p s on @p mesh (banded, exact: Gauss per element). */
+BandMatrix foreshorteningMatrix(const BeamMesh& mesh, double s);
+
 /** S and Ds of station @p body.station on @p mesh (Ds only for the CCM). */
 AttachmentOps<BandMatrix> assembleAttachment(const BeamMesh& mesh, DeformationModel model,
                                              const AttachedBody& body);

@@ -128,7 +128,8 @@ public:
     int addBeam(BeamRecord record);
     /** Beam's child constructor: validates and adds beam @p record clamped
     to beam @p parent's section at @p station (its port is appended to the
-    parent's model). Returns the new beam's index. */
+    parent's model). Resolves InertiaModel::Automatic and builds the
+    child's model if @p record has none. Returns the new beam's index. */
     int addChildBeam(int parent, double station, const SimTK::Rotation& R_SF,
                      BeamRecord record);
     /** Beam::Beam with BeamOptions::floatingFrames > 1: the pieces, each
