@@ -404,6 +404,78 @@ TEST(RangeIndicator, WarnsOnceBeyondTheLimitAndTheSuggestedFramesBringItBack) {
     EXPECT_EQ(w, "");
 }
 
+// The range is judged on the states the integration accepts, not on its
+// trial states: RKM's first step over the whole 0.01 s of a stiff 3-element
+// TLM beam on a spinning hub extrapolates the beam to tens of radians at the
+// step's end, the step is rejected and retried, and the beam never leaves
+// 0.01 rad. No warning; the trial state over the limit is seen (a Force that
+// records the rotation of every state the integrator realizes), so the test
+// exercises the case. And a genuine excursion in a dynamic run (a heavy
+// cantilever released straight, swinging to twice its static 0.5 rad) is
+// warned once, at a time after the start.
+TEST(RangeIndicator, TrialStatesOfRejectedStepsAreNotWarned) {
+    struct Recorder : SimTK::Force::Custom::Implementation {
+        const Beam* beam = nullptr;
+        mutable double largest = 0;
+        void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>&,
+                       SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector&) const override {
+            largest = std::max(largest, beam->getLocalRotation(s));
+        }
+        SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
+    };
+    BeamSection s = test::example1Section();
+    BeamOptions o;
+    o.length = 0.5;
+    o.numElements = 3;
+    o.model = DeformationModel::TLM;
+    o.tipMass = 0.01;
+    test::PinnedHubModel m(7.845e-4, 0.05, s, o);
+    auto* rec = new Recorder;
+    rec->beam = m.beam.get();
+    SimTK::Force::Custom recorder(m.forces, rec);
+    SimTK::State st = m.system.realizeTopology();
+    m.hub.setRate(st, 2.0);
+    m.beam->setQ(st, toSimTK(m.beam->getModel().staticTipLoadShape(0.004)));
+    SimTK::RungeKuttaMersonIntegrator integ(m.system);
+    integ.setAccuracy(1e-7);
+    SimTK::TimeStepper ts(m.system, integ);
+    ts.initialize(st);
+    testing::internal::CaptureStderr();
+    ts.stepTo(0.01);
+    m.system.realize(ts.getState(), SimTK::Stage::Report);
+    const std::string w = testing::internal::GetCapturedStderr();
+    const double final = m.beam->getLocalRotation(ts.getState());
+    std::printf("largest rotation of a trial state %.3g rad, at the end %.3g rad\n",
+                rec->largest, final);
+    EXPECT_GT(rec->largest, 10 * o.rangeLimit); // the rejected trial
+    EXPECT_LT(final, 0.1 * o.rangeLimit);
+    EXPECT_EQ(w, "");
+
+    // A genuine excursion: q = 3 released straight.
+    BeamSection h;
+    h.massPerLength = 1;
+    h.bendingStiffness = 1;
+    BeamOptions ho;
+    ho.length = 1;
+    ho.numElements = 8;
+    ho.divergenceLimit = 100;
+    const SimTK::Vec3 g(0, -3, 0);
+    Cantilever c(h, ho, &g);
+    SimTK::State cs = c.system.realizeTopology();
+    SimTK::RungeKuttaMersonIntegrator ci(c.system);
+    ci.setAccuracy(1e-5);
+    SimTK::TimeStepper cts(c.system, ci);
+    cts.initialize(cs);
+    testing::internal::CaptureStderr();
+    cts.stepTo(1.0);
+    const std::string cw = testing::internal::GetCapturedStderr();
+    std::printf("released heavy cantilever: %s", cw.c_str());
+    EXPECT_NE(cw.find("beam 0 left the second-order field's accurate range"), std::string::npos)
+        << cw;
+    EXPECT_EQ(cw.find("at t = 0 s"), std::string::npos) << cw;
+    EXPECT_EQ(cw.find("warning", cw.find("warning") + 1), std::string::npos) << cw;
+}
+
 // Bad options of this file's features, one test per rule.
 TEST(RangeIndicator, BadOptionsNameTheParameter) {
     BeamOptions o;

@@ -504,7 +504,7 @@ int BeamSubsystem::Guts::realizeSubsystemAccelerationImpl(const State& s) const 
             zdot[zOffset_[b] + n + i] = qdd[i];
         }
     }
-    checkRange(s);
+    checkRange(s, false);
     return 0;
 }
 

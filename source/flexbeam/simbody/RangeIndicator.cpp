@@ -70,37 +70,72 @@ int BeamSubsystem::Guts::suggestFloatingFrames(const State& s, int b) const {
     return ne + 1; // not even one piece per element
 }
 
-void BeamSubsystem::Guts::checkRange(const State& s) const {
+std::string BeamSubsystem::Guts::rangeWarning(const State& s, int b, double rotation) const {
+    const BeamRecord& r = beams_[b];
+    const int k = int(piecesOf(b).size());
+    std::ostringstream os;
+    os << "flexbeam: warning: beam " << b << " left the second-order field's accurate range at t = "
+       << s.getTime() << " s: a section turns by " << rotation
+       << " rad relative to its frame, beyond BeamOptions::rangeLimit = " << r.options.rangeLimit
+       << " rad (the kinematic error grows like its square); ";
+    const int suggested = suggestFloatingFrames(s, b);
+    int elements = 0;
+    for (int p : piecesOf(b))
+        elements += beams_[p].model->numElements();
+    if (suggested <= elements)
+        os << "floatingFrames = " << suggested << " (now " << k
+           << ") would bring this shape back within it";
+    else
+        os << "not even one floating frame per element would bring this shape back within "
+              "it (refine the mesh, or the integration may be blowing up)";
+    os << " (README, 'Limits'). Given once per beam.\n";
+    return os.str();
+}
+
+// An integrator realizes trial states that it then rejects: a first step
+// that is too long extrapolates the beam far beyond its range at the step's
+// end (RKM's last stage), and the step is retried from the same start. So a
+// state over the limit at Stage::Acceleration is a candidate: it is reported
+// once a later realization has gone past its time (the integration accepted
+// a step through it), replaced by a later evaluation at the same time (the
+// step's final state after its last stage), and dropped when the
+// integration returns to an earlier time (the step was rejected). A state
+// realized to Stage::Report, or the static solution, is reported at once.
+void BeamSubsystem::Guts::checkRange(const State& s, bool accepted) const {
     if (rangeCheckOff)
         return;
+    const double t = s.getTime();
     for (int b = 0; b < numBeams(); ++b) {
         const BeamRecord& r = beams_[b];
         // Each beam as the user made it: a split beam once, on its first piece.
         if (r.laterPiece || r.rangeWarned || !std::isfinite(r.options.rangeLimit))
             continue;
+        if (r.rangePending) {
+            if (t > r.rangePendingTime) { // the integration went past it
+                r.rangeWarned = true;
+                r.rangePending = false;
+                std::cerr << r.rangePendingWarning;
+                continue;
+            }
+            r.rangePending = false; // rejected (earlier) or superseded (same time)
+        }
         const double rotation = localRotation(s, b);
         if (!(rotation > r.options.rangeLimit))
             continue;
-        r.rangeWarned = true;
-        const int k = int(piecesOf(b).size());
-        std::ostringstream os;
-        os << "flexbeam: warning: beam " << b << " left the second-order field's accurate range at t = "
-           << s.getTime() << " s: a section turns by " << rotation
-           << " rad relative to its frame, beyond BeamOptions::rangeLimit = "
-           << r.options.rangeLimit << " rad (the kinematic error grows like its square); ";
-        const int suggested = suggestFloatingFrames(s, b);
-        int elements = 0;
-        for (int p : piecesOf(b))
-            elements += beams_[p].model->numElements();
-        if (suggested <= elements)
-            os << "floatingFrames = " << suggested << " (now " << k
-               << ") would bring this shape back within it";
-        else
-            os << "not even one floating frame per element would bring this shape back within "
-                  "it (refine the mesh, or the integration may be blowing up)";
-        os << " (README, 'Limits'). Given once per beam.\n";
-        std::cerr << os.str();
+        if (accepted) {
+            r.rangeWarned = true;
+            std::cerr << rangeWarning(s, b, rotation);
+        } else {
+            r.rangePending = true;
+            r.rangePendingTime = t;
+            r.rangePendingWarning = rangeWarning(s, b, rotation);
+        }
     }
+}
+
+int BeamSubsystem::Guts::realizeSubsystemReportImpl(const State& s) const {
+    checkRange(s, true);
+    return 0;
 }
 
 double Beam::getLocalRotation(const State& state) const {

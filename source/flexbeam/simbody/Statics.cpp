@@ -386,7 +386,8 @@ BeamSubsystem::StaticSolution BeamSubsystem::solveStaticEquilibrium(State& state
         out.stable = true;
     }
     guts.rangeCheckOff = false;
-    rest.accelerations(x); // leave the State at the solution (and check its range)
+    rest.accelerations(x); // leave the State at the solution
+    guts.checkRange(state, true); // an accepted state: its range is reported now
     return out;
 }
 

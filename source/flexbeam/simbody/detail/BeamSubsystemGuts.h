@@ -11,6 +11,7 @@
 
 #include <Simbody.h>
 #include <memory>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -67,6 +68,11 @@ public:
         /** The range warning (BeamOptions::rangeLimit) was given for this
         beam (for a split beam: on its first piece). */
         mutable bool rangeWarned = false;
+        /** A state over the limit not yet known to be accepted by the
+        integration (checkRange()): its time and the warning it would give. */
+        mutable bool rangePending = false;
+        mutable double rangePendingTime = 0;
+        mutable std::string rangePendingWarning;
         bool laterPiece = false; ///< a piece of a split beam other than its first
     };
     /** Kinematics of beam b's root frame F (Stage::Velocity). */
@@ -147,10 +153,14 @@ public:
     /** The range indicator (RangeIndicator.cpp): the largest local
     rotation over the pieces of beam @p b (rad), the number of floating
     frames that would keep it within BeamOptions::rangeLimit, and the
-    once-per-beam warning, checked at Stage::Acceleration. */
+    once-per-beam warning, checked at Stage::Acceleration (@p accepted false:
+    the state may be an integrator's trial, reported only once the
+    integration has gone past its time) and Stage::Report and on the static
+    solution (@p accepted true: reported at once). */
     double localRotation(const SimTK::State& s, int b) const;
     int suggestFloatingFrames(const SimTK::State& s, int b) const;
-    void checkRange(const SimTK::State& s) const;
+    void checkRange(const SimTK::State& s, bool accepted) const;
+    std::string rangeWarning(const SimTK::State& s, int b, double rotation) const;
     /** Off while the static solve evaluates trial states (Statics.cpp). */
     mutable bool rangeCheckOff = false;
     std::vector<int> piecesOf(int b) const {
@@ -267,6 +277,7 @@ protected:
     int realizeSubsystemInstanceImpl(const SimTK::State& s) const override;
     int realizeSubsystemDynamicsImpl(const SimTK::State& s) const override;
     int realizeSubsystemAccelerationImpl(const SimTK::State& s) const override;
+    int realizeSubsystemReportImpl(const SimTK::State& s) const override;
     int calcDecorativeGeometryAndAppendImpl(
         const SimTK::State& s, SimTK::Stage stage,
         SimTK::Array_<SimTK::DecorativeGeometry>& geometry) const override;
