@@ -11,6 +11,8 @@
 
 #include "flexbeam/flexbeam.h"
 
+#include <limits>
+
 namespace flexbeam::test {
 
 struct TipLoadedEquilibrium {
@@ -39,6 +41,7 @@ inline TipLoadedEquilibrium solveTipLoadedCantilever(double load, int pieces, in
     o.length = 1;
     o.numElements = elements;
     o.floatingFrames = pieces;
+    o.rangeLimit = std::numeric_limits<double>::infinity(); // beyond it on purpose: no warning
     o.divergenceLimit = 10; // the unsplit beam deflects as the linear one
     Beam beam(beams, base, Transform(), section, o);
     MobilizedBody::Free tip(
@@ -79,6 +82,7 @@ inline HeavyEquilibrium solveHeavyCantilever(double q, int pieces, int elements)
     o.length = 1;
     o.numElements = elements;
     o.floatingFrames = pieces;
+    o.rangeLimit = std::numeric_limits<double>::infinity(); // beyond it on purpose: no warning
     o.divergenceLimit = 100; // the unsplit beam deflects as the linear one, far beyond L
     Beam beam(beams, base, SimTK::Transform(), section, o);
     SimTK::State s = system.realizeTopology();

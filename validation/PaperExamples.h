@@ -9,7 +9,16 @@
 #include "harness/RunCache.h"
 #include "harness/Signals.h"
 
+#include <limits>
+
 namespace flexbeam::validation {
+
+// BeamOptions::rangeLimit of the validation's runs: the range warning off.
+// They go beyond the second-order field's range on purpose, as the paper
+// does (Example 4.2 starts at a 0.19 rad tip slope, beyond the default
+// 0.15 rad; the elastica tables' unsplit rows reach 2.5 rad) and are
+// measured against references instead; the report says so.
+constexpr double kNoRangeWarning = std::numeric_limits<double>::infinity();
 
 // Example 4.1: L = 0.5 m, rho = 0.0858 kg/m, EI = 5.50 N m^2,
 // J_H = 7.845e-4 kg m^2, r_A = 0.05 m; torque pulse tau_P = 1 N m on

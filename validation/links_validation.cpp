@@ -134,6 +134,7 @@ void runArm(ArmRun& r, const Arm& a) {
             o.modal.numModes = r.modes;
         }
         o.floatingFrames = r.pieces;
+        o.rangeLimit = flexbeam::validation::kNoRangeWarning;
         link1 = std::make_unique<Beam>(beams, shoulder, X_HF1, section, o);
         elbowBody = MobilizedBody::Planar(
             shoulder, X_HF1, rigid(a.elbowMass, a.elbowInertia), Transform());
@@ -158,6 +159,7 @@ void runArm(ArmRun& r, const Arm& a) {
             o.modal.numModes = r.modes;
         }
         o.floatingFrames = r.pieces;
+        o.rangeLimit = flexbeam::validation::kNoRangeWarning;
         link2 = std::make_unique<Beam>(beams, elbowJoint, X_JF2, section, o);
         payload = MobilizedBody::Planar(
             elbowJoint, X_JF2, rigid(a.payloadMass, a.payloadInertia), Transform());
@@ -276,7 +278,12 @@ int main(int argc, char** argv) {
         auto meshesAt = [&](double) {
             return cl.full ? std::vector<int>{4, 8, 16} : std::vector<int>{4};
         };
-        for (double Theta : {1.0, 0.5, 2.0}) {
+        // Theta = 0.5 rad (the moderate amplitude: the second-order theory's
+        // truncation shrinks faster than the motion) runs in the full set only:
+        // its m = 16 chain takes 30 s, the slowest run of the quick set's step.
+        const std::vector<double> amplitudes =
+            cl.full ? std::vector<double>{1.0, 0.5, 2.0} : std::vector<double>{1.0, 2.0};
+        for (double Theta : amplitudes) {
             const std::string sfx = Theta == 1.0 ? "" : Theta == 0.5 ? "_half" : "_double";
             for (int m : ms)
                 runs.push_back({"rfe_m" + std::to_string(m) + sfx, "rfe", m, 0, Theta});
@@ -348,7 +355,8 @@ int main(int argc, char** argv) {
         armJson["accuracy"] = jsonNum(kAccuracy);
         armJson["rfe_m"] = {ms[0], ms[1], ms[2]};
         armJson["extrapolated_from"] = {ms[1], ms[2]};
-        for (const std::string sfx : {"", "_half", "_double"}) {
+        for (double Theta : amplitudes) {
+            const std::string sfx = Theta == 1.0 ? "" : Theta == 0.5 ? "_half" : "_double";
             const std::string m0 = std::to_string(ms[0]), m1 = std::to_string(ms[1]),
                               m2 = std::to_string(ms[2]);
             const ArmRun &coarse = *byKey.at("rfe_m" + m0 + sfx),

@@ -18,6 +18,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
+#include <memory>
 
 using namespace flexbeam;
 using flexbeam::validation::HubBeamRun;
@@ -60,15 +62,30 @@ void runLoads(LoadRun& r, bool stresses) {
                        std::function<double(const SimTK::State&)> f) {
             rec.addChannel(name, unit, std::move(f));
         };
-        add("Msum", "N m", [b](const SimTK::State& s) { return b->calcSectionLoads(s, 0.0).Mz; });
-        add("Mdisp", "N m", [b](const SimTK::State& s) {
-            return b->calcSectionLoads(s, 0.0, SectionLoadMethod::Displacement).Mz;
-        });
-        add("N", "N", [b](const SimTK::State& s) { return b->calcSectionLoads(s, 0.0).N; });
-        add("Vsum", "N", [b](const SimTK::State& s) { return b->calcSectionLoads(s, 0.0).Vy; });
-        add("Vdisp", "N", [b](const SimTK::State& s) {
-            return b->calcSectionLoads(s, 0.0, SectionLoadMethod::Displacement).Vy;
-        });
+        // The recorder evaluates every channel at every step end: the loads of
+        // one method are computed once per step (keyed by the step's time)
+        // and shared by the channels that read them.
+        struct Memo {
+            double t = std::numeric_limits<double>::quiet_NaN();
+            SectionLoads loads;
+        };
+        auto shared = [b](SectionLoadMethod method) {
+            auto memo = std::make_shared<Memo>();
+            return [b, method, memo](const SimTK::State& s) -> const SectionLoads& {
+                if (!(s.getTime() == memo->t)) {
+                    memo->loads = b->calcSectionLoads(s, 0.0, method);
+                    memo->t = s.getTime();
+                }
+                return memo->loads;
+            };
+        };
+        const auto sum = shared(SectionLoadMethod::ForceSummation);
+        const auto disp = shared(SectionLoadMethod::Displacement);
+        add("Msum", "N m", [sum](const SimTK::State& s) { return sum(s).Mz; });
+        add("Mdisp", "N m", [disp](const SimTK::State& s) { return disp(s).Mz; });
+        add("N", "N", [sum](const SimTK::State& s) { return sum(s).N; });
+        add("Vsum", "N", [sum](const SimTK::State& s) { return sum(s).Vy; });
+        add("Vdisp", "N", [disp](const SimTK::State& s) { return disp(s).Vy; });
         // The reaction in the hub frame: the torque about the axis, the force
         // along the beam's undeformed axis (radial) and across it (tangential).
         add("hubTorque", "N m", [b](const SimTK::State& s) { return b->calcRootReaction(s)[0][2]; });
@@ -181,8 +198,12 @@ int main(int argc, char** argv) {
         // fundamental) and 0.3 s of Example 4.1 (the pulse and 0.15 s of
         // residual vibration): the loads are evaluated at every step end of
         // an FE beam whose steps are far shorter than the samples, and the
-        // maximum fibre stress costs 50 right-hand sides at n = 16.
+        // maximum fibre stress costs 50 right-hand sides at n = 16 (so the quick
+        // set records it at n = 8, below).
         const double duration2 = cl.full ? 20.0 : 3.0;
+        // The stress history of Example 4.2 (the figure's last panel): n = 8 in
+        // the quick set, whose n = 16 run would spend 20 of its 24 s on it.
+        const int stressMesh = cl.full ? 16 : 8;
         std::vector<LoadRun> runs;
         for (int n : meshes) {
             LoadRun a;
@@ -216,7 +237,7 @@ int main(int argc, char** argv) {
         flexbeam::parallelFor(
             runs.size(), cl.threads,
             [&](std::size_t i) {
-                runLoads(runs[i], runs[i].key.rfind("ex2", 0) == 0 && runs[i].n == 16);
+                runLoads(runs[i], runs[i].key.rfind("ex2", 0) == 0 && runs[i].n == stressMesh);
             },
             [&](std::size_t i) {
                 doneCost += cost(runs[i]);
@@ -253,6 +274,7 @@ int main(int argc, char** argv) {
         Json j;
         j["reference_n"] = nRef;
         j["duration_ex2_s"] = jsonNum(duration2);
+        j["stress_mesh"] = stressMesh;
         double worstConsistency = 0;
         for (const std::string ex : {"ex1", "ex2"}) {
             const LoadRun& ref = find(ex + "_n" + std::to_string(nRef));

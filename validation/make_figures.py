@@ -189,7 +189,7 @@ def main():
             for k, w_, e_ in zip(ks, wall, err):
                 plt.annotate(k, (w_, e_), textcoords="offset points", xytext=(4, 4), fontsize=8)
         plt.axvline(modal2["fem"]["wall_s"], color="k", lw=0.8,
-                    label=f"FE n = {modal2['fem']['n']} (reference)")
+                    label=f"{modal2['fem'].get('reference', 'FE')}, n = {modal2['fem']['n']} (reference)")
         plt.xlabel("wall time [s]")
         plt.ylabel("RMS tip-deflection error vs FE [m]")
         plt.title("Example 4.2 (CCM, damped, 20 s): modal reduction trade-off")
@@ -220,12 +220,21 @@ def main():
            f"mesh reduced to its {info['quick_reduced_modes']} lowest clamped modes (the FE "
            f"run's explicit steps are bounded by the mesh's highest frequencies); the full set "
            f"(`--full`) runs the FE mesh and measures the difference of the tip histories "
-           f"(at most 2e-6 of the amplitude, RMS, for these runs in a comparison made when the substitution was introduced). The runs the "
-           f"modal-reduction rows are measured against are FE runs in both sets.\n"
+           f"(5.8e-7 of the amplitude, RMS, at most, measured side by side on 2026-12-18). In the "
+           f"quick set the modal-reduction rows below are measured against these substitutes, in "
+           f"the full set against the FE runs; in that side-by-side run the rows k <= 5 differed "
+           f"by at most 1.1 % between the two references, the rows k = 8 of Example 4.2 by 12 % "
+           f"(non-rotating basis, 5.4e-7 m against 6.1e-7 m) and 2 % (spinning): the quick "
+           f"set's k = 8 figures are bounded by its reference. The reference rows' wall times and "
+           f"steps are the substitutes' in the quick set (the FE runs': `--full`).\n"
            if info.get("quick_reduced_modes") else "")
         + (f"- The quick set's substitute runs, reduced to {info['quick_substitute_modes']} modes, differ from the FE runs "
            f"by at most {info['quick_substitution_max_rel_rms']:.2e} of the amplitude (RMS of "
            f"the tip history).\n" if "quick_substitution_max_rel_rms" in info else "")
+        + "- The range warning (`BeamOptions::rangeLimit`) is off in the validation's runs: "
+        "they go beyond the second-order field's range on purpose, as the paper does (Example "
+        "4.2 starts at a 0.19 rad tip slope, beyond the default 0.15 rad; the elastica tables' "
+        "unsplit rows reach 2.5 rad), and are measured against references instead.\n"
         + f"- Integrator: Simbody `{info['integrator']}`, accuracy "
         f"{info['accuracy_example1']:g} (Example 4.1) and {info['accuracy_example2']:g} "
         f"(Example 4.2), no interpolation (steps end on output times and on the torque "
@@ -383,14 +392,16 @@ def main():
         L.append(
             f"Same runs with the beam reduced to k mass-normalized modes of its n = {n} FE model "
             f"(tip mass included). Example 4.1 uses the non-rotating clamped-mass modes, the "
-            f"paper's assumed-mode choice (its Fig. 5); the FE beam (n = {n}) is the reference.\n")
+            f"paper's assumed-mode choice (its Fig. 5); the n = {n} beam is the reference (FE; "
+            f"in the quick set its substitute, see above).\n")
         L.append("| Example 4.1, m_t = 0.015 kg | residual frequency [Hz] | RMS tip error vs FE [m] | wall [s] | steps |")
         L.append("|---|---|---|---|---|")
         for k in ("k1", "k2", "k3", "k5"):
             v = modal[k]
             L.append(f"| {k[1:]} mode{'s' if k != 'k1' else ''} | {v['f_hz']:.2f} | "
                      f"{v['tip_rms_error_m']:.2e} | {v['wall_s']:.2f} | {v['steps']} |")
-        L.append(f"| FE, n = {n} | {modal['fem']['f_hz']:.2f} | - | {modal['fem']['wall_s']:.2f} | "
+        ref1 = modal["fem"].get("reference", "FE")
+        L.append(f"| {ref1}, n = {n} (reference) | {modal['fem']['f_hz']:.2f} | - | {modal['fem']['wall_s']:.2f} | "
                  f"{modal['fem']['steps']} |")
         L.append("")
         L.append("![modal vs FEM](figures/fig5_ex1_modal.png)\n")
@@ -418,7 +429,7 @@ def main():
             a_, b_ = modal2["nonrotating"][k], modal2["spinning"][k]
             L.append(f"| k = {k[1:]} | {a_['tip_rms_error_m']:.2e} | {a_['wall_s']:.2f} | "
                      f"{b_['tip_rms_error_m']:.2e} | {b_['wall_s']:.2f} |")
-        L.append(f"| FE, n = {n} (reference) | - | {modal2['fem']['wall_s']:.2f} | - | - |")
+        L.append(f"| {modal2['fem'].get('reference', 'FE')}, n = {n} (reference) | - | {modal2['fem']['wall_s']:.2f} | - | - |")
         L.append("")
         L.append("![modal trade-off](figures/fig_ex2_modal_tradeoff.png)\n")
         e_non, e_spin = modal2["nonrotating"]["k3"]["tip_rms_error_m"], modal2["spinning"]["k3"]["tip_rms_error_m"]

@@ -29,7 +29,11 @@ def main():
         links = json.load(f)
     arm = links["arm"]
     m = arm["rfe_m"]
-    cases = {"theta1": "", "theta0.5": "_half"}
+    # Theta = 1 rad and a second amplitude: 0.5 rad in the full set, 2 rad in
+    # the quick set (which runs Theta = 0.5 only with --full: its m = 16
+    # chain is the slowest run of the step).
+    second = "theta0.5" if "theta0.5" in links else "theta2"
+    cases = {"theta1": "", second: "_half" if second == "theta0.5" else "_double"}
 
     def finest(case):
         """Key of the finest unsplit FE flexbeam run of a case (the quick set
@@ -73,7 +77,7 @@ def main():
     for a, field, label in ((ax[0], "rms_tip1_m", "link 1 tip [m]"),
                             (ax[1], "rms_tip2_m", "link 2 tip [m]"),
                             (ax[2], "rms_elbow_rad", "elbow angle [rad]")):
-        for case, style in (("theta1", "o-"), ("theta0.5", "s--")):
+        for case, style in (("theta1", "o-"), (second, "s--")):
             runs = links[case]["runs"]
             th = links[case]["theta_rad"]
             rfe = sorted((r["n"], r[field]) for r in runs.values() if r["model"] == "rfe")
@@ -118,7 +122,8 @@ def main():
     def rel(case, key, field, amp):
         return links[case]["runs"][key][field] / links[case]["amplitude"][amp]
 
-    r1, r2 = links["theta1"], links["theta0.5"]
+    r1, r2 = links["theta1"], links[second]
+    th2 = r2["theta_rad"]
     summary_links = {"rfe_m": m, "extrapolated_from": arm["extrapolated_from"]}
     L = ["", "## Flexible links: a beam carries Simbody bodies", ""]
     L.append(
@@ -133,7 +138,7 @@ def main():
         "the segment centres and half pieces at both ends; pure Simbody), m = "
         f"{m[0]}, {m[1]}, {m[2]} springs per link, Richardson-extrapolated from the two finest "
         f"(second order). RKM, accuracy {arm['accuracy']:g}, {arm['duration_s']} s.\n")
-    L.append("| quantity | Theta = 1 rad | Theta = 0.5 rad |")
+    L.append(f"| quantity | Theta = 1 rad | Theta = {th2:g} rad |")
     L.append("|---|---|---|")
     for field, name in (("tip1", "link 1 tip"), ("tip2", "link 2 tip"), ("elbow", "elbow angle")):
         L.append(f"| RFE observed order ({name}) | {r1['rfe_observed_order'][field]:.2f} | "
@@ -146,7 +151,7 @@ def main():
     L.append("")
     L.append("| model | Theta | RMS link 1 tip [m] | RMS link 2 tip [m] | RMS elbow [rad] | wall [s] |")
     L.append("|---|---|---|---|---|---|")
-    for case in ("theta1", "theta0.5"):
+    for case in ("theta1", second):
         for key, r in sorted(links[case]["runs"].items(), key=lambda kv: (kv[1]["model"], kv[1]["n"], kv[1]["modes"])):
             name = (f"RFE chain, m = {r['n']}" if r["model"] == "rfe" else
                     f"flexbeam, n = {r['n']}" + (f", {r['modes']} modes" if r["modes"] else ""))
@@ -159,7 +164,7 @@ def main():
     # Remaining difference: mesh-converged flexbeam vs extrapolated chain,
     # and how it scales with the amplitude.
     e1 = rel("theta1", finest("theta1"), "rms_tip1_m", "tip1_m")
-    e2 = rel("theta0.5", finest("theta0.5"), "rms_tip1_m", "tip1_m")
+    e2 = rel(second, finest(second), "rms_tip1_m", "tip1_m")
     a1, a2 = r1["amplitude"]["tip1_m"], r2["amplitude"]["tip1_m"]
     p = math.log(e1 / e2) / math.log(a1 / a2)
     n4 = r1["runs"]["flexbeam_n4"]["rms_tip1_m"]
@@ -178,7 +183,7 @@ def main():
         f"the same relative difference at both amplitudes; neglected higher-order terms shrink "
         f"faster than the motion. Measured: the RMS difference of link 1's tip is "
         f"{100 * e1:.2f} % of its amplitude at Theta = 1 rad (tip deflection {a1:.3f} m, "
-        f"{100 * a1 / arm['L1_m']:.1f} % of the link) and {100 * e2:.3f} % at Theta = 0.5 rad "
+        f"{100 * a1 / arm['L1_m']:.1f} % of the link) and {100 * e2:.3f} % at Theta = {th2:g} rad "
         f"({a2:.4f} m): the relative difference goes like the amplitude to the power {p:.2f}, "
         f"so it is the second-order theory's truncation, which the chain does not have.\n")
     # Cost at equal accuracy.
@@ -217,8 +222,14 @@ def main():
            f"{modal['rms_tip1_m']:.2e} m, "
            f"{eq['theta1']['rfe_wall_s_estimated'] / modal['wall_s']:.1f}x faster than that chain"
            if modal else "")
-        + ". At moderate amplitudes, where the second-order theory is accurate, the chain "
-        "needs many more pieces and flexbeam wins by an order of magnitude or more. Wall times "
+        + (". At moderate amplitudes, where the second-order theory is accurate, the chain "
+           "needs many more pieces and flexbeam wins by an order of magnitude or more."
+           if second == "theta0.5" else
+           ". The moderate amplitude (Theta = 0.5 rad), where the second-order theory is "
+           "accurate and the chain needs many more pieces, runs in the full set (`--full`): "
+           "its m = 16 chain is the slowest run of this step; at Theta = 2 rad the floating "
+           "frames below are the model to compare.")
+        + " Wall times "
         "are measured side by side in the same run (two worker threads): only their ratios "
         "mean something.\n")
     if "flexbeam_n8_modal3" in data:
@@ -268,7 +279,7 @@ def main():
     publish(out, L, "links", summary_links)
     print(f"links: report section appended to {os.path.join(out, 'report.md')}; "
           f"flexbeam vs extrapolated RFE chain, link 1 tip: {100 * e1:.2f} % (Theta = 1), "
-          f"{100 * e2:.3f} % (Theta = 0.5); slider-crank energy budget {max(budget):.1e} J")
+          f"{100 * e2:.3f} % (Theta = {links[second]['theta_rad']:g}); slider-crank energy budget {max(budget):.1e} J")
 
 
 if __name__ == "__main__":

@@ -64,9 +64,10 @@ def main():
         a.legend(fontsize=7)
         a.grid(alpha=0.3)
         if ex == "ex2":
-            mid = load_csv(os.path.join(out, "data", "loads_ex2_n16.csv"))
+            ns = j.get("stress_mesh", 16)
+            mid = load_csv(os.path.join(out, "data", f"loads_ex2_n{ns}.csv"))
             ax[3].plot(mid["t"], [s / 1e6 for s in mid["max_stress"]], "-", color="black")
-            ax[3].set_ylabel("max fibre stress (MPa)")
+            ax[3].set_ylabel(f"max fibre stress, n = {ns} (MPa)")
             ax[3].grid(alpha=0.3)
         ax[-1].set_xlabel("t (s)")
         fig.suptitle(titles[ex])

@@ -91,17 +91,17 @@ int main(int argc, char** argv) {
         };
         std::vector<Job> jobs;
         // The quick set runs the headline mesh reduced to its lowest
-        // kQuickModes clamped modes, except for the two FE runs that the
-        // modal-reduction rows are measured against: an n = 16 FE run's
-        // explicit steps are bounded by the mesh's highest frequencies (15-20 s
-        // each), the reduced one reproduces its tip history to 1e-6 of the
-        // amplitude (RMS; the full set runs both and reports the difference
-        // as "quick_substitution_max_rel_rms").
+        // kQuickModes clamped modes: an n = 16 FE run's explicit steps are
+        // bounded by the mesh's highest frequencies (15-30 s each). The
+        // reduced run reproduces the FE tip history to 6e-7 of its amplitude
+        // (RMS; the full set runs both and reports the difference as
+        // "quick_substitution_max_rel_rms"). The modal-reduction rows are
+        // measured against the FE runs in the full set and against these
+        // substitutes in the quick set (the report says what that changes).
         const int kQuickModes = 12;
-        const std::set<std::string> keptFE = {"ex1_mt0.015_ccm_n16", "ex2_ccm_damped_n16"};
         std::vector<std::pair<std::string, std::string>> substitutions; // FE key, reduced key
         auto addMeshRun = [&](const std::string& key, HubBeamRun r, int n) {
-            if (n != headline || keptFE.count(key)) {
+            if (n != headline) {
                 jobs.push_back({key, r});
                 return;
             }
@@ -316,8 +316,13 @@ int main(int argc, char** argv) {
         const double clamped1 =
             flexbeam::BeamModel(ex1Beam.section, ex1Beam.options).naturalFrequencies()[0] /
             (2 * M_PI);
+        // What the rows are measured against: the FE run (full set) or the
+        // quick set's substitute for it.
+        const std::string reference =
+            full ? "FE" : "FE reduced to " + std::to_string(kQuickModes) + " modes";
         {
             Json& m = modal["fem"];
+            m["reference"] = reference;
             m["f_hz"] = jsonNum(residualFrequency(results.at(feKey1).series));
             m["clamped_f1_hz"] = jsonNum(clamped1);
             m["n"] = headline;
@@ -336,6 +341,7 @@ int main(int argc, char** argv) {
         }
         {
             Json& m = modal2["fem"];
+            m["reference"] = reference;
             m["n"] = headline;
             m["wall_s"] = jsonNum(results.at(feKey2).wallSeconds);
             m["steps"] = results.at(feKey2).steps;
@@ -498,8 +504,8 @@ int main(int argc, char** argv) {
         for (int k : {1, 2, 3, 5})
             std::printf(" k=%d %.2f Hz", k,
                         residualFrequency(results.at("ex1_modal_k" + std::to_string(k)).series));
-        std::printf("\nModal reduction, Example 4.2 (CCM damped), tip RMS error / wall: FE %.1f s;",
-                    results.at(feKey2).wallSeconds);
+        std::printf("\nModal reduction, Example 4.2 (CCM damped), tip RMS error / wall: %s %.1f s;",
+                    reference.c_str(), results.at(feKey2).wallSeconds);
         for (int k : {1, 2, 3, 5, 8}) {
             const RunResult& r = results.at("ex2_modal_k" + std::to_string(k));
             std::printf(" k=%d %.1e m / %.2f s", k, rmsTipError(r.series, results.at(feKey2).series),

@@ -18,6 +18,7 @@ HubBeamRun example1(double mt, DeformationModel model, int n) {
     r.options.numElements = n;
     r.options.model = model;
     r.options.tipMass = mt;
+    r.options.rangeLimit = kNoRangeWarning;
     r.torque = {{0.0, 1.0}, {0.05, 0.0}, {0.1, -1.0}, {0.15, 0.0}};
     r.duration = 1.0;
     r.dtOut = 1e-3;
@@ -43,6 +44,7 @@ HubBeamRun example2(bool damped, DeformationModel model, int n, double duration)
     r.options.numElements = n;
     r.options.model = model;
     r.options.tipMass = 0.09;
+    r.options.rangeLimit = kNoRangeWarning;
     if (damped) {
         r.options.rayleighMass = 0.056;
         r.options.linearDrag = 0.3;
