@@ -8,6 +8,7 @@
 #include "reference/Elastica.h"
 #include "reference/HeavyElastica.h"
 #include "reference/MisesTruss.h"
+#include "reference/RotatingCantilever.h"
 
 #include <gtest/gtest.h>
 
@@ -350,6 +351,131 @@ TEST(Statics, BadInputIsRefusedAndNoLoadNeedsNoStep) {
     EXPECT_EQ(none.loadScale, 0.0);
     EXPECT_EQ(none.continuationSteps, 0);
     EXPECT_TRUE(none.stable);
+}
+
+// The steady state of a spinning hub (solveSteadyState): a blade on a hub
+// held at Omega by Motion::Steady droops under Force::Gravity normal to its
+// plane of rotation, stiffened by the centrifugal tension. Against the
+// rotating cantilever's equation EI w'''' - (T w')' = -rho g (a shooting
+// solution, reference/RotatingCantilever.h): the FE droop converges to it
+// with the mesh (order >= 3) at every rate; the TLM has no stiffening and
+// keeps the droop at rest; modal beams and a beam in 2 floating frames
+// agree to their truncation. The stiffness eigenvalue grows with the
+// spin (CCM); the TLM, whose in-plane mode softens to omega_lag^2 - Omega^2
+// (checked to 1e-4 of Omega^2), is reported unstable above its critical rate.
+TEST(SteadyState, SpinningBladeDroopsAsTheRotatingCantileverEquation) {
+    const double rho = 1, L = 2, EIflap = 500, EIlag = 2000, r = 0.2, mt = 0.5, g = 9.81;
+    struct Blade {
+        SimTK::MultibodySystem system;
+        SimTK::SimbodyMatterSubsystem matter{system};
+        SimTK::GeneralForceSubsystem forces{system};
+        BeamSubsystem beams{system};
+        std::unique_ptr<Beam> beam;
+    };
+    auto solve = [&](double Omega, DeformationModel model, int n, int modes, int frames,
+                     BeamSubsystem::StaticSolution* sol = nullptr) {
+        Blade b;
+        SimTK::Force::Gravity(b.forces, b.matter, SimTK::Vec3(0, 0, -g));
+        SimTK::MobilizedBody::Pin hub(
+            b.matter.Ground(), SimTK::Transform(),
+            SimTK::Body::Rigid(SimTK::MassProperties(5, SimTK::Vec3(0), SimTK::Inertia(0.1))),
+            SimTK::Transform());
+        SimTK::Motion::Steady(hub, Omega);
+        BeamSection s;
+        s.massPerLength = rho;
+        s.bendingStiffness = EIlag;
+        s.outOfPlaneBendingStiffness = EIflap;
+        s.torsionalStiffness = 200;
+        s.polarInertiaPerLength = 1e-3;
+        BeamOptions o;
+        o.length = L;
+        o.numElements = n;
+        o.model = model;
+        o.outOfPlaneBending = true;
+        o.tipMass = mt;
+        o.floatingFrames = frames;
+        if (modes != 0) {
+            o.modal.enabled = true;
+            o.modal.numModes = std::abs(modes);
+            if (modes < 0) { // the modes of the beam spinning at Omega
+                o.modal.spinRate = Omega;
+                o.modal.spinRadius = r;
+            }
+        }
+        b.beam = std::make_unique<Beam>(b.beams, hub, SimTK::Transform(SimTK::Vec3(r, 0, 0)), s, o);
+        SimTK::State st = b.system.realizeTopology();
+        const BeamSubsystem::StaticSolution out = b.beams.solveSteadyState(st);
+        EXPECT_TRUE(out.converged);
+        EXPECT_DOUBLE_EQ(hub.getRate(st), Omega); // the rate is kept
+        if (sol)
+            *sol = out;
+        return b.beam->getTipOutOfPlaneDeflection(st);
+    };
+    double previousEigenvalue = -1, flapAtRest = 0;
+    for (double Omega : {0.0, 10.0, 20.0, 30.0}) {
+        const double exact = reference::staticFlapDroop(EIflap, rho, L, Omega, r, mt, g);
+        BeamSubsystem::StaticSolution sol;
+        const double e8 = solve(Omega, DeformationModel::CCM, 8, 0, 1, &sol) / exact - 1;
+        const double e16 = solve(Omega, DeformationModel::CCM, 16, 0, 1) / exact - 1;
+        std::printf("Omega %4.0f rad/s: droop %.6f m (shooting), FE n = 8 %+.2e, n = 16 %+.2e "
+                    "(order %.2f); lambda_min %.4g 1/s^2\n",
+                    Omega, exact, e8, e16, std::log2(std::abs(e8 / e16)),
+                    sol.smallestStiffnessEigenvalue);
+        EXPECT_LT(std::abs(e16), 1e-5) << Omega;
+        if (Omega > 0) // at rest the cubic elements are exact at the nodes
+            EXPECT_GT(std::log2(std::abs(e8 / e16)), 3.0) << Omega;
+        EXPECT_TRUE(sol.stable);
+        EXPECT_GT(sol.smallestStiffnessEigenvalue, previousEigenvalue) << Omega;
+        previousEigenvalue = sol.smallestStiffnessEigenvalue;
+        if (Omega == 0)
+            flapAtRest = sol.smallestStiffnessEigenvalue; // omega_flap^2
+    }
+    const double rest = reference::staticFlapDroop(EIflap, rho, L, 0, r, mt, g);
+    const double spun = reference::staticFlapDroop(EIflap, rho, L, 20, r, mt, g);
+    EXPECT_NEAR(solve(20, DeformationModel::TLM, 16, 0, 1) / rest, 1.0, 1e-5);
+    // Modal beams of the n = 16 mesh: the non-rotating modes' truncation
+    // error falls as modes are added (not monotonically at the tip: the
+    // Galerkin solution is best in energy), the modes of the beam spinning
+    // at the rate represent the stiffened shape better.
+    const double modal8 = solve(20, DeformationModel::CCM, 16, 8, 1) / spun - 1;
+    const double modal12 = solve(20, DeformationModel::CCM, 16, 12, 1) / spun - 1;
+    const double spinning8 = solve(20, DeformationModel::CCM, 16, -8, 1) / spun - 1;
+    const double split = solve(20, DeformationModel::CCM, 16, 0, 2) / spun - 1;
+    std::printf("Omega 20 rad/s: TLM keeps the droop at rest; non-rotating modes 8 %+.2e, 12 "
+                "%+.2e; 8 spinning modes %+.2e; 2 frames %+.2e\n",
+                modal8, modal12, spinning8, split);
+    EXPECT_LT(std::abs(modal12), std::abs(modal8));
+    EXPECT_LT(std::abs(modal12), 1e-4);
+    EXPECT_LT(std::abs(spinning8), std::abs(modal8));
+    EXPECT_LT(std::abs(split), 1e-3); // 2 pieces of 8 elements, second-order fields
+    BeamSubsystem::StaticSolution tlm;
+    solve(30, DeformationModel::TLM, 8, 0, 1, &tlm);
+    std::printf("TLM at 30 rad/s: lambda_min %.4g 1/s^2 (unstable: %s)\n",
+                tlm.smallestStiffnessEigenvalue, tlm.stable ? "no" : "yes");
+    EXPECT_FALSE(tlm.stable);
+    // The TLM's in-plane fundamental softens to omega_lag^2 - Omega^2, and
+    // omega_lag^2 = (EI_lag / EI_flap) omega_flap^2 for this section.
+    EXPECT_NEAR(tlm.smallestStiffnessEigenvalue, EIlag / EIflap * flapAtRest - 30.0 * 30.0,
+                1e-4 * 900);
+}
+
+// solveSteadyState's own rule: the velocities it keeps must be finite.
+TEST(SteadyState, NonFiniteVelocitiesAreRefused) {
+    BeamOptions o;
+    o.length = 0.5;
+    o.numElements = 4;
+    test::PinnedHubModel m(7.845e-4, 0.05, test::example1Section(), o);
+    SimTK::State st = m.system.realizeTopology();
+    m.hub.setRate(st, std::nan(""));
+    const std::string e = errorOf([&] { m.beams.solveSteadyState(st); });
+    EXPECT_NE(e.find("solveSteadyState: the velocities in the State are not finite"),
+              std::string::npos)
+        << e;
+    m.hub.setRate(st, 3.0); // a free hub spinning with a straight beam: already steady
+    const BeamSubsystem::StaticSolution sol = m.beams.solveSteadyState(st);
+    EXPECT_TRUE(sol.converged);
+    EXPECT_EQ(sol.continuationSteps, 0);
+    EXPECT_EQ(m.hub.getRate(st), 3.0);
 }
 
 // The range indicator: a heavy cantilever (q = rho g L^3 / EI) whose sections

@@ -139,33 +139,66 @@ struct DroopRun {
     std::string key;
     std::vector<double> t, omega, flap, lag, twist;
     double droop = 0, wall = 0, ode = 0;
+    // The steady state at Omega found directly (solveSteadyState), its cost
+    // and stability.
+    double steadyDroop = 0, steadyWall = 0, steadyLambdaMin = 0;
+    bool steadyStable = false;
     std::string error;
     std::string diverged; // the divergence stop's message (the TLM above its critical rate)
 };
 
-void runDroop(DroopRun& run, const Blade& b) {
-    try {
-        const auto t0 = std::chrono::steady_clock::now();
-        SimTK::MultibodySystem system;
-        SimTK::SimbodyMatterSubsystem matter(system);
-        SimTK::GeneralForceSubsystem forces(system);
-        BeamSubsystem beams(system);
+// The blade on its hub under gravity along the spin axis; the hub follows
+// Kane's spin-up to Omega, or Motion::Steady at Omega (@p steady).
+struct BladeModel {
+    SimTK::MultibodySystem system;
+    SimTK::SimbodyMatterSubsystem matter{system};
+    SimTK::GeneralForceSubsystem forces{system};
+    BeamSubsystem beams{system};
+    MobilizedBody::Pin hub;
+    std::unique_ptr<Beam> beam;
+    BladeModel(const Blade& b, DeformationModel model, double Omega, bool steady) {
         const Vec3 g(0, 0, -b.g);
         SimTK::Force::Gravity(forces, matter, g);
         beams.setGravity(g);
-        MobilizedBody::Pin hub(matter.Ground(), Transform(),
-                               SimTK::Body::Rigid(SimTK::MassProperties(
-                                   5.0, Vec3(0), SimTK::Inertia(0.1))),
-                               Transform());
-        SimTK::Motion::Custom(hub, new SpinUp(run.Omega, b.spinUp));
+        hub = MobilizedBody::Pin(matter.Ground(), Transform(),
+                                 SimTK::Body::Rigid(SimTK::MassProperties(
+                                     5.0, Vec3(0), SimTK::Inertia(0.1))),
+                                 Transform());
+        if (steady)
+            SimTK::Motion::Steady(hub, Omega);
+        else
+            SimTK::Motion::Custom(hub, new SpinUp(Omega, b.spinUp));
         BeamOptions o;
         o.length = b.L;
         o.numElements = b.elements;
-        o.model = run.model;
+        o.model = model;
         o.outOfPlaneBending = true; // (torsion is checked in C; gravity does not twist)
         o.tipMass = b.tipMass;
         o.rayleighMass = b.damping;
-        Beam beam(beams, hub, Transform(Vec3(b.r, 0, 0)), bladeSection(b), o);
+        beam = std::make_unique<Beam>(beams, hub, Transform(Vec3(b.r, 0, 0)), bladeSection(b), o);
+    }
+};
+
+void runDroop(DroopRun& run, const Blade& b) {
+    try {
+        {
+            const auto t0 = std::chrono::steady_clock::now();
+            BladeModel steady(b, run.model, run.Omega, true);
+            State s = steady.system.realizeTopology();
+            const BeamSubsystem::StaticSolution sol = steady.beams.solveSteadyState(s);
+            run.steadyDroop = steady.beam->getTipOutOfPlaneDeflection(s);
+            run.steadyStable = sol.stable;
+            run.steadyLambdaMin = sol.smallestStiffnessEigenvalue;
+            run.steadyWall =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        }
+        const auto t0 = std::chrono::steady_clock::now();
+        BladeModel spin(b, run.model, run.Omega, false);
+        SimTK::MultibodySystem& system = spin.system;
+        BeamSubsystem& beams = spin.beams;
+        MobilizedBody::Pin& hub = spin.hub;
+        Beam& beam = *spin.beam;
+        const Vec3 g(0, 0, -b.g);
         State s = system.realizeTopology();
         // Start at the static droop at rest (K q = F_gravity).
         const BeamModel& m = beam.getModel();
@@ -390,7 +423,7 @@ int main(int argc, char** argv) {
         droop["spin_up_s"] = jsonNum(blade.spinUp);
         droop["hold_s"] = jsonNum(blade.hold);
         Json& droopRuns = droop["runs"] = Json::array();
-        double worstDroop = 0;
+        double worstDroop = 0, worstSteady = 0;
         for (std::size_t i = 0; i < runs.size(); ++i) {
             const DroopRun& r = runs[i];
             if (!r.error.empty()) {
@@ -415,14 +448,29 @@ int main(int argc, char** argv) {
             else
                 std::printf("   %-8s Omega %4.0f rad/s: DIVERGED (%s); wall %.1f s\n",
                             r.key.c_str(), r.Omega, r.diverged.c_str(), r.wall);
+            std::printf("            steady state solved directly: droop %.6f (%+.2e from the "
+                        "ODE), %s (lambda_min %.4g 1/s^2), %.3f s\n",
+                        r.steadyDroop, r.steadyDroop / r.ode - 1,
+                        r.steadyStable ? "stable" : "UNSTABLE", r.steadyLambdaMin, r.steadyWall);
             droopRuns.push_back({{"key", r.key},
                                  {"model", r.model == DeformationModel::CCM ? "CCM" : "TLM"},
                                  {"Omega", jsonNum(r.Omega)}, {"droop", jsonNum(r.droop)},
                                  {"ode", jsonNum(r.ode)}, {"wall_s", jsonNum(r.wall)},
                                  {"end_time_s", jsonNum(r.t.empty() ? NAN : r.t.back())},
-                                 {"diverged", r.diverged}});
+                                 {"diverged", r.diverged},
+                                 {"steady_droop", jsonNum(r.steadyDroop)},
+                                 {"steady_stable", r.steadyStable},
+                                 {"steady_lambda_min", jsonNum(r.steadyLambdaMin)},
+                                 {"steady_wall_s", jsonNum(r.steadyWall)}});
+            if (r.model == DeformationModel::CCM)
+                worstSteady = std::max(worstSteady, std::abs(r.steadyDroop / r.ode - 1));
         }
         droop["worst_ccm"] = jsonNum(worstDroop);
+        droop["worst_ccm_steady"] = jsonNum(worstSteady);
+        if (worstSteady > 1e-3) {
+            std::printf("   CHECK FAILED: CCM steady-state droop\n");
+            ++failures;
+        }
         if (worstDroop > 1e-3) {
             std::printf("   CHECK FAILED: CCM droop\n");
             ++failures;

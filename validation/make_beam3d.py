@@ -138,15 +138,31 @@ def main():
         "with gravity along the spin axis: it droops out of its plane of rotation and the "
         "centrifugal tension lifts it. The droop at the end (mean of the last 0.5 s) against "
         "the static solution of EI w'''' - (T w')' = -rho g (shooting):\n")
-    L.append("| Omega [rad/s] | CCM droop [m] | static ODE [m] | CCM error | TLM droop [m] |")
-    L.append("|---|---|---|---|---|")
+    L.append("| Omega [rad/s] | CCM droop [m] | static ODE [m] | CCM error | CCM steady solve: error, wall | TLM droop [m] | TLM steady solve |")
+    L.append("|---|---|---|---|---|---|---|")
     for c in ccm:
         t_ = next(r for r in tlm if r["Omega"] == c["Omega"])
         tlm_text = (f"{t_['droop']:.6f}" if not t_.get("diverged") else
                     f"diverged at t = {t_['end_time_s']:.2f} s")
+        tlm_steady = (f"{t_['steady_droop']:.6f}, "
+                      + ("stable" if t_["steady_stable"] else
+                         f"**unstable** (lambda_min {t_['steady_lambda_min']:.4g} 1/s^2)"))
         L.append(f"| {c['Omega']:g} | {c['droop']:.6f} | {c['ode']:.6f} | "
-                 f"{c['droop'] / c['ode'] - 1:+.1e} | {tlm_text} |")
+                 f"{c['droop'] / c['ode'] - 1:+.1e} | {c['steady_droop'] / c['ode'] - 1:+.1e}, "
+                 f"{1000 * c['steady_wall_s']:.0f} ms | {tlm_text} | {tlm_steady} |")
     L.append("")
+    spin_wall = [r["wall_s"] for r in ccm]
+    steady_wall = [r["steady_wall_s"] for r in ccm]
+    L.append(
+        "The steady state can also be solved directly (`BeamSubsystem::solveSteadyState`: the "
+        "hub held at Omega by `Motion::Steady`, the beam's accelerations driven to zero by the "
+        "static solve's continuation): the CCM droop to "
+        f"{d['worst_ccm_steady']:.1e} of the ODE (the mesh's own error), in "
+        f"{1000 * min(steady_wall):.0f}-{1000 * max(steady_wall):.0f} ms against "
+        f"{min(spin_wall):.1f}-{max(spin_wall):.1f} s for a spin-up simulation (wall times of this "
+        "run, side by side). Its stability is the TLM's divergence seen without simulating: "
+        "above the TLM's critical rate the steady state is reported unstable (the in-plane "
+        "mode's omega^2 - Omega^2 < 0), where the simulation diverges.\n")
     gone = [r for r in tlm if r.get("diverged")]
     gone_rates = ", ".join(f"{r['Omega']:g}" for r in gone)
     L.append(
@@ -166,6 +182,7 @@ def main():
         "worst_shooting_vs_wright": fr["worst_ode"],
         "worst_hub_tip_vs_shooting": max(h["error"] for h in b["hub"]),
         "worst_ccm_droop": d["worst_ccm"],
+        "worst_ccm_steady_droop": d["worst_ccm_steady"],
         "failures": b["failures"],
     })
     print(f"beam3d: report section appended; flap vs Wright et al. {fr['worst_flap']:.1e}, "

@@ -159,6 +159,24 @@ public:
     beams can carry, or the Newton corrector failing at the smallest step). */
     StaticSolution solveStaticEquilibrium(SimTK::State& state, double tolerance = 1e-10,
                                           int maxIterations = 50) const;
+    /** Steady state of the beams in a moving rigid system (a hub spinning at
+    a constant rate): as solveStaticEquilibrium(), the beams' coordinates at
+    which their accelerations vanish with their rates zero, but every rigid
+    mobility keeps its velocity u in @p state (prescribed ones as their
+    Motions give them at the State's time, System::prescribe()) instead of
+    zero, so the beams carry the centrifugal loads and stiffening of the
+    rotation (CCM; the TLM has no stiffening), with gravity and the other
+    loads. The state is a steady state of the whole system when the rigid
+    accelerations vanish too: hold the rate with a Motion (Motion::Steady,
+    or a Motion at constant rate) or a free hub whose beams exert no torque
+    about its axis. Same method, tolerances, StaticSolution (its stability
+    includes the rotation's stiffening or softening) and exceptions as
+    solveStaticEquilibrium(), which is this with every velocity zero; also
+    throws std::invalid_argument for velocities that are not finite.
+    Validated against the rotating cantilever's equation (README, "Large
+    deflection"). */
+    StaticSolution solveSteadyState(SimTK::State& state, double tolerance = 1e-10,
+                                    int maxIterations = 50) const;
 
     /** The beam subsystem of @p system (a handle to it, valid as long as
     the system lives), or nullptr if the system has none. */

@@ -1,5 +1,6 @@
-// BeamSubsystem::solveStaticEquilibrium(): the beams' deformation at which
-// their accelerations vanish at rest, by load continuation (pseudo-arclength
+// BeamSubsystem::solveStaticEquilibrium() and solveSteadyState(): the beams'
+// deformation at which their accelerations vanish at rest (or with the rigid
+// bodies moving at their velocities in the State), by load continuation (pseudo-arclength
 // path following of H(x, lambda) = a(x) - (1 - lambda) a(x0), passing limit
 // points) and Newton's method at the full load, with finite-difference
 // Jacobians of the exact coupled accelerations.
@@ -27,6 +28,10 @@ struct RestState {
     const BeamSubsystem& beams;
     const BeamSubsystem::Guts& guts;
     State& s;
+    /** Steady state (solveSteadyState()): the rigid mobilities keep these
+    velocities (and their Motions' prescribed ones) instead of zero. */
+    bool steady = false;
+    SimTK::Vector u0;
     int size() const {
         int n = 0;
         for (int b = 0; b < guts.numBeams(); ++b)
@@ -51,8 +56,13 @@ struct RestState {
             guts.setQ(s, b, Eigen::VectorXd::Zero(n), true);
             at += n;
         }
-        s.updU() = 0;
         try {
+            if (steady) {
+                s.updU() = u0;
+                guts.getMultibodySystem().prescribe(s);
+            } else {
+                s.updU() = 0;
+            }
             beams.assembleCarriedBodies(s);
             guts.getMultibodySystem().realize(s, Stage::Acceleration);
         } catch (const std::exception&) {
@@ -151,12 +161,13 @@ std::string fraction(double lambda) {
     return os.str();
 }
 
-} // namespace
-
-BeamSubsystem::StaticSolution BeamSubsystem::solveStaticEquilibrium(State& state,
-                                                                    double tolerance,
-                                                                    int maxIterations) const {
-    static const char* where = "flexbeam::BeamSubsystem::solveStaticEquilibrium: ";
+// solveStaticEquilibrium() (steady false: every velocity zero) and
+// solveSteadyState() (steady true: the rigid velocities kept).
+BeamSubsystem::StaticSolution solveRest(const BeamSubsystem& self, State& state,
+                                        double tolerance, int maxIterations, bool steady,
+                                        const char* where) {
+    using Guts = BeamSubsystem::Guts;
+    using StaticSolution = BeamSubsystem::StaticSolution;
     if (!(tolerance > 0) || !std::isfinite(tolerance))
         throw std::invalid_argument(std::string(where) +
                                     "tolerance must be positive and finite, got " +
@@ -164,7 +175,7 @@ BeamSubsystem::StaticSolution BeamSubsystem::solveStaticEquilibrium(State& state
     if (maxIterations < 1)
         throw std::invalid_argument(std::string(where) + "maxIterations must be >= 1, got " +
                                     std::to_string(maxIterations));
-    const Guts& guts = getGuts();
+    const Guts& guts = self.getGuts();
     guts.getMultibodySystem().realize(state, Stage::Instance);
     // No range warnings for the trial states; the solution is checked last.
     struct RangeCheckOff {
@@ -172,7 +183,18 @@ BeamSubsystem::StaticSolution BeamSubsystem::solveStaticEquilibrium(State& state
         explicit RangeCheckOff(const Guts& guts) : g(guts) { g.rangeCheckOff = true; }
         ~RangeCheckOff() { g.rangeCheckOff = false; }
     } rangeCheckOff(guts);
-    RestState rest{*this, guts, state};
+    RestState rest{self, guts, state};
+    if (steady) {
+        guts.getMultibodySystem().prescribe(state);
+        rest.steady = true;
+        rest.u0 = state.getU();
+        bool finite = true;
+        for (int i = 0; i < rest.u0.size(); ++i)
+            finite = finite && std::isfinite(rest.u0[i]);
+        if (!finite)
+            throw std::invalid_argument(std::string(where) +
+                                        "the velocities in the State are not finite");
+    }
     LoadPath path{rest, rest.coordinates(), {}, {}};
     const int n = int(path.x0.size());
     if (!path.x0.allFinite())
@@ -389,6 +411,21 @@ BeamSubsystem::StaticSolution BeamSubsystem::solveStaticEquilibrium(State& state
     rest.accelerations(x); // leave the State at the solution
     guts.checkRange(state, true); // an accepted state: its range is reported now
     return out;
+}
+
+} // namespace
+
+BeamSubsystem::StaticSolution BeamSubsystem::solveStaticEquilibrium(State& state,
+                                                                    double tolerance,
+                                                                    int maxIterations) const {
+    return solveRest(*this, state, tolerance, maxIterations, false,
+                     "flexbeam::BeamSubsystem::solveStaticEquilibrium: ");
+}
+
+BeamSubsystem::StaticSolution BeamSubsystem::solveSteadyState(State& state, double tolerance,
+                                                              int maxIterations) const {
+    return solveRest(*this, state, tolerance, maxIterations, true,
+                     "flexbeam::BeamSubsystem::solveSteadyState: ");
 }
 
 } // namespace flexbeam
