@@ -34,9 +34,12 @@ struct TwoLinkArm {
     validation::RigidFiniteElementChain chain1, chain2;
 
     /** @p chainSegments > 0: the RFE chain with that many spring elements per
-    link; 0: flexbeam beams of @p elements FE elements each. The shoulder is
-    held at @p shoulderAngle (a Motion::Steady at rate 0), gravity @p g. */
-    TwoLinkArm(int chainSegments, int elements, double shoulderAngle, const SimTK::Vec3& g)
+    link; 0: flexbeam beams of @p elements FE elements each, in
+    @p floatingFrames pieces of @p modes modes each (0: FE pieces). The
+    shoulder is held at @p shoulderAngle (a Motion::Steady at rate 0),
+    gravity @p g. */
+    TwoLinkArm(int chainSegments, int elements, double shoulderAngle, const SimTK::Vec3& g,
+               int floatingFrames = 1, int modes = 0)
         : angle(shoulderAngle) {
         SimTK::Force::Gravity(forces, matter, g);
         auto rigid = [](double m, double i) {
@@ -52,6 +55,11 @@ struct TwoLinkArm {
         section.bendingStiffness = EI;
         BeamOptions o;
         o.numElements = elements;
+        o.floatingFrames = floatingFrames;
+        if (modes > 0) {
+            o.modal.enabled = true;
+            o.modal.numModes = modes;
+        }
         SimTK::MobilizedBody elbowBody, payload;
         if (chainSegments == 0) {
             o.length = L1;

@@ -148,6 +148,40 @@ def main():
                  + " ".join(f"{v:.4f}" for v in r["frequencies_rad_s"]) + " | "
                  + " ".join(f"{v:.1e}" for v in r["rel_difference"]) + " |")
     L.append("")
+    # What bounds an explicit step on the links validation's arm: its fastest
+    # eigenvalue beside the runs' mean steps (links.json, if that step ran).
+    step_bound = []
+    links_path = os.path.join(out, "links.json")
+    if "arm_step_bound" in m and os.path.exists(links_path):
+        with open(links_path) as f:
+            links = json.load(f)
+        duration = links["arm"]["duration_s"]
+        for r in m["arm_step_bound"]:
+            row = {"run": r["run"], "fastest_rad_s": r["fastest_rad_s"]}
+            for case, sfx in (("theta1", ""), ("theta2", "_double")):
+                run = links.get(case, {}).get("runs", {}).get(r["run"] + sfx)
+                if run and run.get("steps"):
+                    h = duration / run["steps"]
+                    row[case] = {"steps": run["steps"], "mean_step_s": h,
+                                 "h_lambda": h * r["fastest_rad_s"]}
+            step_bound.append(row)
+        L.append(
+            "**What bounds the explicit step of the arm** (the links section's arm, horizontal, "
+            "at rest): the fastest eigenvalue of each model beside the mean step of its "
+            f"Runge-Kutta-Merson run over {duration:g} s (links section, accuracy "
+            f"{links['arm']['accuracy']:g}). RKM's stability boundary on the imaginary axis "
+            "is near h |lambda| = 2-3: a run near it is bounded by stability on that "
+            "eigenvalue, one well below by accuracy.\n")
+        L.append("| model | fastest abs(lambda) [rad/s] | Theta = 1: steps, h abs(lambda) | "
+                 "Theta = 2: steps, h abs(lambda) |")
+        L.append("|---|---|---|---|")
+        for row in step_bound:
+            cells = []
+            for case in ("theta1", "theta2"):
+                cell = row.get(case)
+                cells.append(f"{cell['steps']}, {cell['h_lambda']:.2f}" if cell else "-")
+            L.append(f"| {row['run']} | {row['fastest_rad_s']:.4g} | {cells[0]} | {cells[1]} |")
+        L.append("")
     k = m["cost"]
     L.append(
         f"**Cost** (this run, side by side): one linearization of Example 4.2's beam on its "
@@ -175,6 +209,7 @@ def main():
         "free_hub_max_rel_error": m["free_hub_max_rel_error"],
         "damping_ratio_max_abs_error": m["damping_ratio_max_abs_error"],
         "arm": a,
+        "arm_step_bound": step_bound,
         "campbell_smallest_mac": min(c["ccm"]["smallest_mac"], c["tlm"]["smallest_mac"]),
         "cost": k,
         "goals_met": m["goals_met"],

@@ -401,6 +401,34 @@ int main(int argc, char** argv) {
                           {"chains", rows}};
         }
 
+        // ---- E2. What bounds an explicit integrator's step on the arm ----------
+        // The fastest eigenvalue of the links validation's arm (horizontal,
+        // no gravity, at rest) for the models that validation runs: with
+        // the runs' mean steps (links.json), h |lambda|max says whether a
+        // run's step is set by stability (about 2-3 for RKM) or by accuracy.
+        {
+            struct Model {
+                std::string key; // the run's key in links.json
+                int chain, elements, frames, modes;
+            };
+            Json rows = Json::array();
+            std::printf("E2. fastest eigenvalue of the links validation's arm at rest:");
+            for (const Model& m : {Model{"rfe_m16", 16, 0, 1, 0}, Model{"flexbeam_n4", 0, 4, 1, 0},
+                                   Model{"flexbeam_n8_k2_modal2", 0, 8, 2, 2},
+                                   Model{"flexbeam_n8_k4_modal2", 0, 8, 4, 2}}) {
+                test::TwoLinkArm arm(m.chain, m.elements, 0.0, SimTK::Vec3(0), m.frames, m.modes);
+                const ModalAnalysis a = analyzeModes(arm.system, arm.state());
+                double fastest = 0;
+                for (const Mode& mode : a.modes())
+                    fastest = std::max(fastest, std::abs(mode.eigenvalue));
+                rows.push_back({{"run", m.key}, {"fastest_rad_s", jsonNum(fastest)},
+                                {"states", a.linearModel().numStates()}});
+                std::printf(" %s %.4g rad/s;", m.key.c_str(), fastest);
+            }
+            std::printf("\n");
+            doc["arm_step_bound"] = rows;
+        }
+
         // ---- F. Cost -----------------------------------------------------------
         {
             // F1. One linearization of Example 4.2's beam on its free hub (n =
