@@ -124,8 +124,8 @@ ExactInertia exactInertia(const ExactField& f, const BeamOptions& options,
     const Eigen::Vector3d& w = V.omega;
     const Eigen::Vector3d& v = V.velocity;
     const double beta1 = options.linearDrag, beta2 = options.quadraticDrag;
-    Eigen::Matrix<double, 3, Eigen::Dynamic> J(3, n);
-    Eigen::VectorXd dsq(n);
+    Eigen::Matrix<double, 3, Eigen::Dynamic> J(3, n), muJ(3, n);
+    Eigen::VectorXd dsq(n), dsqd(n); // scratch: nothing is allocated per point
     Eigen::Matrix<double, 3, 6> Tp;
     Tp.rightCols<3>().setIdentity();
 
@@ -138,7 +138,8 @@ ExactInertia exactInertia(const ExactField& f, const BeamOptions& options,
             dsq.noalias() = pt.Ds * q;
             p[0] -= 0.5 * q.dot(dsq);
             pd[0] -= qd.dot(dsq);
-            qdDqd = qd.dot(pt.Ds * qd);
+            dsqd.noalias() = pt.Ds * qd;
+            qdDqd = qd.dot(dsqd);
             J.row(0) -= dsq.transpose();
         }
         // Velocity terms of the absolute acceleration of the point.
@@ -146,15 +147,18 @@ ExactInertia exactInertia(const ExactField& f, const BeamOptions& options,
             w.cross(w.cross(p)) + 2 * w.cross(pd) - Eigen::Vector3d(qdDqd, 0, 0);
         Tp.leftCols<3>() = -crossMatrix(p);
         const double mu = pt.mass;
-        r.M.noalias() += mu * J.transpose() * J;
-        r.E.noalias() += mu * J.transpose() * Tp;
+        // mu J in scratch: Eigen would evaluate mu * J^T into a heap
+        // temporary for each product below.
+        muJ.noalias() = mu * J;
+        r.M.noalias() += J.transpose() * muJ;
+        r.E.noalias() += muJ.transpose() * Tp;
         r.A.noalias() += mu * Tp.transpose() * Tp;
-        r.hq.noalias() += mu * J.transpose() * b;
+        r.hq.noalias() += muJ.transpose() * b;
         r.hA.noalias() += mu * Tp.transpose() * b;
         const Eigen::Vector3d vAbs = v + w.cross(p) + pd;
         r.kinetic += 0.5 * mu * vAbs.squaredNorm();
         r.momentum.noalias() += mu * Tp.transpose() * vAbs;
-        r.generalizedMomentum.noalias() += mu * J.transpose() * vAbs;
+        r.generalizedMomentum.noalias() += muJ.transpose() * vAbs;
         r.mass += mu;
         r.firstMoment += mu * p;
         if (pt.dragLength > 0 && (beta1 > 0 || beta2 > 0)) {
