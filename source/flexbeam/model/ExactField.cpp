@@ -147,18 +147,19 @@ ExactInertia exactInertia(const ExactField& f, const BeamOptions& options,
             w.cross(w.cross(p)) + 2 * w.cross(pd) - Eigen::Vector3d(qdDqd, 0, 0);
         Tp.leftCols<3>() = -crossMatrix(p);
         const double mu = pt.mass;
-        // mu J in scratch: Eigen would evaluate mu * J^T into a heap
-        // temporary for each product below.
+        r.M.noalias() += mu * J.transpose() * J;
+        // mu J^T for the small product with Tp in scratch: Eigen's
+        // coefficient-based product would evaluate it into a heap temporary
+        // (the same values, so the same arithmetic).
         muJ.noalias() = mu * J;
-        r.M.noalias() += J.transpose() * muJ;
         r.E.noalias() += muJ.transpose() * Tp;
         r.A.noalias() += mu * Tp.transpose() * Tp;
-        r.hq.noalias() += muJ.transpose() * b;
+        r.hq.noalias() += mu * J.transpose() * b;
         r.hA.noalias() += mu * Tp.transpose() * b;
         const Eigen::Vector3d vAbs = v + w.cross(p) + pd;
         r.kinetic += 0.5 * mu * vAbs.squaredNorm();
         r.momentum.noalias() += mu * Tp.transpose() * vAbs;
-        r.generalizedMomentum.noalias() += muJ.transpose() * vAbs;
+        r.generalizedMomentum.noalias() += mu * J.transpose() * vAbs;
         r.mass += mu;
         r.firstMoment += mu * p;
         if (pt.dragLength > 0 && (beta1 > 0 || beta2 > 0)) {
