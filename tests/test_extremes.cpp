@@ -28,6 +28,21 @@ std::string errorOf(const std::function<void()>& f) {
     return "";
 }
 
+// The unit cantilever of the statics and range tests: rho = EI = L = 1.
+BeamSection unitSection() {
+    BeamSection s;
+    s.massPerLength = 1;
+    s.bendingStiffness = 1;
+    return s;
+}
+BeamOptions unitOptions(int elements, int frames = 1) {
+    BeamOptions o;
+    o.length = 1;
+    o.numElements = elements;
+    o.floatingFrames = frames;
+    return o;
+}
+
 // A cantilever clamped to a body welded to Ground, along x, in a model with
 // (or without) a Force::Gravity.
 struct Cantilever {
@@ -113,19 +128,14 @@ TEST(Gravity, BeamsFeelTheSystemsForceGravityFromTheState) {
 // perturbs a velocity by sqrt(eps) |u|, which at rest falls below the
 // round-off of the split beam's right-hand side (README, "Large deflection").
 TEST(Implicit, CPodesSettlesASplitDampedBeamToItsStaticEquilibrium) {
-    BeamSection s;
-    s.massPerLength = 1;
-    s.bendingStiffness = 1;
+    const BeamSection s = unitSection();
     const SimTK::Vec3 g(0, -3, 0);
     struct Run {
         double tip = 0, statics = 0;
         int steps = 0;
     };
     auto run = [&](int k) {
-        BeamOptions o;
-        o.length = 1;
-        o.numElements = 8;
-        o.floatingFrames = k;
+        BeamOptions o = unitOptions(8, k);
         o.divergenceLimit = 10;
         o.rayleighStiffness = 0.1; // first mode zeta 0.18, the highest overdamped
         Cantilever c(s, o, &g);
@@ -292,13 +302,7 @@ TEST(Statics, SnapThroughOfAMisesTrussIsFollowedPastItsLimitPoints) {
 // an unstable one, and is reported so.
 TEST(Statics, StabilityOfTheEquilibriumIsReported) {
     auto column = [](double P) {
-        BeamSection s;
-        s.massPerLength = 1;
-        s.bendingStiffness = 1;
-        BeamOptions o;
-        o.length = 1;
-        o.numElements = 16;
-        Cantilever c(s, o, nullptr);
+        Cantilever c(unitSection(), unitOptions(16), nullptr);
         SimTK::MobilizedBody::Free tip(
             c.matter.Ground(), SimTK::Transform(SimTK::Vec3(1, 0, 0)),
             SimTK::Body::Rigid(SimTK::MassProperties(1e-9, SimTK::Vec3(0), SimTK::Inertia(1e-12))),
@@ -325,15 +329,8 @@ TEST(Statics, StabilityOfTheEquilibriumIsReported) {
 
 // Bad input to the static solve, one test per rule; a model without loads.
 TEST(Statics, BadInputIsRefusedAndNoLoadNeedsNoStep) {
-    BeamSection s;
-    s.massPerLength = 1;
-    s.bendingStiffness = 1;
-    BeamOptions o;
-    o.length = 1;
-    o.numElements = 8;
-    o.floatingFrames = 4;
     const SimTK::Vec3 g(0, -30, 0);
-    Cantilever c(s, o, &g);
+    Cantilever c(unitSection(), unitOptions(8, 4), &g);
     SimTK::State st = c.system.realizeTopology();
     std::string e = errorOf([&] { c.beams.solveStaticEquilibrium(st, 0.0); });
     EXPECT_NE(e.find("tolerance must be positive and finite, got 0"), std::string::npos) << e;
@@ -485,14 +482,9 @@ TEST(SteadyState, NonFiniteVelocitiesAreRefused) {
 // realized); the suggested k brings the split beam's equilibrium back
 // within the limit. The Measure gives the same number.
 TEST(RangeIndicator, WarnsOnceBeyondTheLimitAndTheSuggestedFramesBringItBack) {
-    BeamSection s;
-    s.massPerLength = 1;
-    s.bendingStiffness = 1;
+    const BeamSection s = unitSection();
     auto solved = [&](double q, int k, std::string& warnings) {
-        BeamOptions o;
-        o.length = 1;
-        o.numElements = 16;
-        o.floatingFrames = k;
+        BeamOptions o = unitOptions(16, k);
         o.divergenceLimit = 100;
         const SimTK::Vec3 g(0, -q, 0);
         auto c = std::make_unique<Cantilever>(s, o, &g);
@@ -578,15 +570,10 @@ TEST(RangeIndicator, TrialStatesOfRejectedStepsAreNotWarned) {
     EXPECT_EQ(w, "");
 
     // A genuine excursion: q = 3 released straight.
-    BeamSection h;
-    h.massPerLength = 1;
-    h.bendingStiffness = 1;
-    BeamOptions ho;
-    ho.length = 1;
-    ho.numElements = 8;
+    BeamOptions ho = unitOptions(8);
     ho.divergenceLimit = 100;
     const SimTK::Vec3 g(0, -3, 0);
-    Cantilever c(h, ho, &g);
+    Cantilever c(unitSection(), ho, &g);
     SimTK::State cs = c.system.realizeTopology();
     SimTK::RungeKuttaMersonIntegrator ci(c.system);
     ci.setAccuracy(1e-5);

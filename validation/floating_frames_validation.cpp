@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <string>
 
@@ -118,20 +119,26 @@ int main(int argc, char** argv) {
                 row["error"] = error;
             table.push_back(row);
         };
+        // Runs one solve: its wall time and, if it threw, the message.
+        auto attempt = [](const std::function<void()>& solve, double& wall) {
+            const auto t0 = std::chrono::steady_clock::now();
+            std::string error;
+            try {
+                solve();
+            } catch (const std::exception& e) {
+                error = e.what();
+            }
+            wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            return error;
+        };
         for (double q : {3.0, 10.0, 30.0}) {
             const flexbeam::reference::HeavyElasticaSolution exact =
                 flexbeam::reference::heavyElastica(1, q, 1);
             for (int k : {1, 2, 4, 8, 16}) {
-                const auto t0 = std::chrono::steady_clock::now();
                 flexbeam::test::HeavyEquilibrium h;
-                std::string error;
-                try {
-                    h = flexbeam::test::solveHeavyCantilever(q, k, 16);
-                } catch (const std::exception& e) {
-                    error = e.what();
-                }
-                const double wall =
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                double wall = 0;
+                const std::string error =
+                    attempt([&] { h = flexbeam::test::solveHeavyCantilever(q, k, 16); }, wall);
                 record(heavy, "heavy", q, k, error.empty(), error.empty() ? h.tip[1] : NAN,
                        exact.tipY, h.solution, wall, error);
             }
@@ -139,16 +146,10 @@ int main(int argc, char** argv) {
         for (double load : {0.25, 1.0, 3.0, 5.0, 10.0}) {
             const flexbeam::reference::ElasticaTip exact = flexbeam::reference::elasticaTip(load);
             for (int k : {1, 2, 4, 8, 16}) {
-                const auto t0 = std::chrono::steady_clock::now();
                 flexbeam::test::TipLoadedEquilibrium e;
-                std::string error;
-                try {
-                    e = flexbeam::test::solveTipLoadedCantilever(load, k, 16);
-                } catch (const std::exception& ex) {
-                    error = ex.what();
-                }
-                const double wall =
-                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+                double wall = 0;
+                const std::string error = attempt(
+                    [&] { e = flexbeam::test::solveTipLoadedCantilever(load, k, 16); }, wall);
                 record(tipLoad, "tip load", load, k, error.empty(), e.deflection, exact.deflection,
                        e.solution, wall, error);
             }
