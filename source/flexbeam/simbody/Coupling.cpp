@@ -60,12 +60,35 @@ void rigidInertia(const MobilizedBody& mb, const State& s, Matrix6d& M, Vector6d
     b.tail<3>() = m * w.cross(w.cross(c));
 }
 
+// Y = A X for a 6 x 6 A and a 6 x N X, column by column, skipping X's zero
+// columns (Y's are then zero): a row block of the coupled solve (G, Q) has
+// nonzero columns only for its hub and its ancestors' ports. Y is resized,
+// allocating only when N grows; Y must not alias X.
+template <class XType>
+void blockRowProduct(const Matrix6d& A, const XType& X,
+                     Eigen::Matrix<double, 6, Eigen::Dynamic>& Y) {
+    const int n = int(X.cols());
+    Y.resize(6, n);
+    for (int j = 0; j < n; ++j) {
+        const auto x = X.col(j);
+        if ((x.array() == 0).all())
+            Y.col(j).setZero();
+        else
+            Y.col(j).noalias() = A.lazyProduct(x);
+    }
+}
+
 // Solves A x = b in place (x overwrites b; A is destroyed) by Gaussian
 // elimination with partial pivoting: the coupled system is small (6 per
 // touched body plus the attachment rows) and Eigen's blocked LU costs more in
-// overhead than in arithmetic at that size. Returns false, with A and b
-// unusable, if a pivot is negligible against the matrix: the system is then
-// rank deficient (a user constraint duplicating an attachment direction).
+// overhead than in arithmetic at that size. The update runs down A's columns
+// (Eigen stores them contiguously) and skips the zero entries of the pivot
+// row, many for beams in floating frames (a piece's
+// junction row couples only its hub and its ancestors' ports): the same
+// products and differences as the textbook row-by-row loop, so the same
+// rounding. Returns false, with A and b unusable, if a pivot is negligible
+// against the matrix: the system is then rank deficient (a user constraint
+// duplicating an attachment direction).
 bool solveInPlace(Eigen::MatrixXd& A, Eigen::VectorXd& b) {
     const int n = int(A.rows());
     const double tiny = 1e-12 * A.cwiseAbs().maxCoeff();
@@ -76,19 +99,30 @@ bool solveInPlace(Eigen::MatrixXd& A, Eigen::VectorXd& b) {
                 p = i;
         if (!(std::abs(A(p, k)) > tiny))
             return false;
-        if (p != k) {
-            A.row(k).swap(A.row(p));
+        if (p != k) { // columns left of k are no longer read
+            for (int j = k; j < n; ++j)
+                std::swap(A(k, j), A(p, j));
             std::swap(b[k], b[p]);
         }
         const double pivot = A(k, k);
-        for (int i = k + 1; i < n; ++i) {
-            const double f = A(i, k) / pivot;
-            if (f == 0)
+        const int m = n - k - 1; // rows below the pivot
+        if (m == 0)
+            continue;
+        double* f = &A(k + 1, k); // the multipliers, in place of column k
+        for (int i = 0; i < m; ++i)
+            f[i] /= pivot;
+        for (int j = k + 1; j < n; ++j) {
+            const double akj = A(k, j);
+            if (akj == 0)
                 continue;
-            for (int j = k + 1; j < n; ++j)
-                A(i, j) -= f * A(k, j);
-            b[i] -= f * b[k];
+            double* a = &A(k + 1, j);
+            for (int i = 0; i < m; ++i)
+                a[i] -= f[i] * akj;
         }
+        const double bk = b[k];
+        if (bk != 0)
+            for (int i = 0; i < m; ++i)
+                b[k + 1 + i] -= f[i] * bk;
     }
     for (int k = n - 1; k >= 0; --k) {
         double v = b[k];
@@ -267,13 +301,15 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
             bc.R_FP = R_FG * toEigen(kin[p].R_GF);
             Matrix6d R6 = Matrix6d::Zero();
             R6.block<3, 3>(0, 0) = R6.block<3, 3>(3, 3) = bc.R_FP;
-            Eigen::Matrix<double, 6, Eigen::Dynamic> GS = port.P * pc.G;
+            Eigen::Matrix<double, 6, Eigen::Dynamic>& GS = ws.GS;
+            blockRowProduct(port.P, pc.G, GS);
             for (int m = 0; m < int(pc.dynamics.ports.size()); ++m) {
                 const Eigen::Matrix<double, 6, Eigen::Dynamic> Dm = directions(p, m);
                 GS.middleCols(lambdaAt[p][m], Dm.cols()) +=
                     pc.dynamics.C.block<6, 6>(6 * j, 6 * m) * Dm;
             }
-            bc.G = R6 * GS;
+            blockRowProduct(R6, GS, ws.T6);
+            bc.G = ws.T6;
             Cport = R6 * pc.dynamics.C.block<6, 6>(6 * j, 6 * j) * R6.transpose();
             bc.h = R6 * (port.a0 + port.P * pc.h);
             bc.Phi.setZero();
@@ -287,7 +323,7 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
             p < 0 ? d.Lambda : Matrix6d(d.Lambda - junctionInertia(d.Lambda, Cport, bc));
         // The beam's load on its root frame, W_F = (W0 + Lambda h) + Q y.
         Eigen::Matrix<double, 6, Eigen::Dynamic>& Q = ws.Q;
-        Q = Lambda * bc.G;
+        blockRowProduct(Lambda, bc.G, Q);
         const int np = int(d.ports.size());
         for (int m = 0; m < np; ++m) {
             const Eigen::Matrix<double, 6, Eigen::Dynamic> Dm = directions(b, m);
@@ -297,7 +333,8 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
         if (p < 0) {
             const int h = 6 * hubSlot_[b];
             Fc.segment<6>(h) += bc.Phi.transpose() * Wc;
-            L.middleRows<6>(h) += bc.Phi.transpose() * Q;
+            blockRowProduct(bc.Phi.transpose(), Q, ws.T6);
+            L.middleRows<6>(h) += ws.T6;
         } else {
             // Balance of the massless root frame: the wrench on the parent
             // at its port is the child's load on its root frame, in the
@@ -305,7 +342,8 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
             const int col = lambdaAt[p][portInParent(b)], row = col - 6 * T;
             Matrix6d R6t = Matrix6d::Zero();
             R6t.block<3, 3>(0, 0) = R6t.block<3, 3>(3, 3) = bc.R_FP.transpose();
-            Gatt.middleRows<6>(row) -= R6t * Q;
+            blockRowProduct(R6t, Q, ws.T6);
+            Gatt.middleRows<6>(row) -= ws.T6;
             Gatt.block<6, 6>(row, col) += Matrix6d::Identity();
             gatt.segment<6>(row) = R6t * Wc;
         }

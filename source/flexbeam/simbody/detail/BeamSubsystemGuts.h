@@ -111,7 +111,7 @@ public:
         Workspace& operator=(const Workspace&) { return *this; }
         std::vector<std::vector<int>> lambdaAt;
         std::vector<RootKinematics> kinematics;
-        Eigen::Matrix<double, 6, Eigen::Dynamic> Q;
+        Eigen::Matrix<double, 6, Eigen::Dynamic> Q, GS, T6;
         Eigen::VectorXd Fc, gatt, A0, rhs, y, F;
         Eigen::MatrixXd L, Gatt, PhiSys, Je, MinvJt, Me, S, work;
         SimTK::Vector udot;
