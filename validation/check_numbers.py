@@ -39,7 +39,7 @@ import sys
 MARK = re.compile(r"<!--\s*check\s+(\S+)\s+(\S+?)(\*[0-9.eE+-]+)?\s+"
                   r"(?:(machine)|(abs\s+)?([0-9.eE+-]+)(%?))\s*-->")
 NUMBER = re.compile(r"[-−]?\d+(?:[.,]\d+)*(?:\s?[eE][-−+]?\d+)?(?:\s?[×x]\s?10\^?[-−]?\d+)?")
-WALL_KEY = re.compile(r"wall|_s$|_ms$|_us$")
+WALL_KEY = re.compile(r"wall|(?<!rad)_s$|_ms$|_us$")  # rad_s: a frequency, not a time
 
 
 def parse_number(text):

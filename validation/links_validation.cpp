@@ -16,6 +16,7 @@
 #include "PaperExamples.h"
 #include "RigidFiniteElements.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -293,11 +294,18 @@ int main(int argc, char** argv) {
             if (Theta == 0.5)
                 continue;
             // Floating frames (large deflection): k pieces per link, modal
-            // pieces (modes per piece) and FE pieces. --full adds the slow
-            // ones: FE pieces (k = 4 takes 15 s and agrees with the modal
-            // pieces to the printed digits; k = 2's junction is stiff at the
-            // large swing) and 1-mode pieces (short pieces' modes are fast).
+            // pieces (modes per piece) and FE pieces. At Theta = 2 the quick
+            // set adds k = 8 (one element per piece): the error of k = 4 is
+            // the pieces' second-order truncation (it falls like k^-3: 6.8e-4
+            // -> 8.3e-5 m against the m = 16/32 chain), so the cheapest way
+            // to the accuracy of a fine chain is more frames (the run takes
+            // about 25 s). --full adds the slow ones: FE pieces (k = 4 takes
+            // 15 s and agrees with the modal pieces to the printed digits;
+            // k = 2's junction is stiff at the large swing), 1-mode pieces
+            // (short pieces' modes are fast) and k = 8 at Theta = 1.
             std::vector<std::pair<int, int>> splits{{2, 2}, {4, 2}};
+            if (Theta == 2.0 || cl.full)
+                splits.push_back({8, 2});
             if (cl.full)
                 splits.insert(splits.end(), {{4, 0}, {2, 0}, {4, 1}, {8, 1}});
             for (const auto& [k, modes] : splits)
@@ -313,12 +321,21 @@ int main(int argc, char** argv) {
                     kept.push_back(r);
             runs = kept;
         }
-        // Worker threads, one independent Simbody system per run.
+        // Worker threads, one independent Simbody system per run, the slow
+        // runs started first (the finest chains, m^3 in cost, and the k = 8
+        // arms) so that no thread is left with one of them at the end.
+        std::vector<std::size_t> order(runs.size());
+        for (std::size_t i = 0; i < order.size(); ++i)
+            order[i] = i;
+        auto slow = [&](std::size_t i) {
+            return runs[i].model == "rfe" ? runs[i].n >= ms[2] : runs[i].pieces >= 8;
+        };
+        std::stable_partition(order.begin(), order.end(), slow);
         std::size_t done = 0;
         flexbeam::parallelFor(
-            runs.size(), cl.threads, [&](std::size_t i) { runArm(runs[i], arm); },
+            runs.size(), cl.threads, [&](std::size_t i) { runArm(runs[order[i]], arm); },
             [&](std::size_t i) {
-                std::printf("links: %s done (%zu/%zu)\n", runs[i].key.c_str(), ++done,
+                std::printf("links: %s done (%zu/%zu)\n", runs[order[i]].key.c_str(), ++done,
                             runs.size());
                 std::fflush(stdout);
             });

@@ -59,6 +59,9 @@ def main():
         "deformation relative to its own frame, whose truncation is third order in the "
         "piece's rotation. The shortening of the tip follows (in floating_frames.json).\n")
 
+    def runs_steps(runs, m):
+        return next(r["steps"] for r in runs.values() if r["model"] == "rfe" and r["n"] == m)
+
     # The arm at large amplitude.
     arm_rows = []
     speedups = {}
@@ -83,11 +86,16 @@ def main():
             wall_needed = wb * (m_needed / mb) ** k_cost
             sp = wall_needed / r["wall_s"]
             arm_rows.append((case, key, r.get("pieces", 1), r["modes"], err / amp, r["wall_s"],
-                             m_needed, sp))
+                             m_needed, sp, r["steps"]))
             if r.get("pieces", 1) > 1 and (best is None or sp > best[1]):
-                best = (key, sp, err / amp)
+                best = (key, sp, err / amp, r["steps"], m_needed, wall_needed)
         if best:
             speedups[case] = {"run": best[0], "speedup": best[1], "relative_error": best[2],
+                              "steps": best[3], "rfe_m_equal_accuracy": best[4],
+                              "rfe_wall_equal_accuracy_s": best[5],
+                              "rfe_finest": {"m": mb, "steps": runs_steps(runs, mb),
+                                             "wall_s": wb},
+                              "rfe_cost_exponent": k_cost,
                               "tip1_amplitude_over_L": amp / links["arm"]["L1_m"]}
     if arm_rows:
         L.append(
@@ -97,14 +105,23 @@ def main():
             "(Theta = 2 rad). The equal-accuracy speed-up compares with the RFE chain that "
             "reaches the same error (its second-order law, its wall time extrapolated from "
             "the two finest chains); wall times measured side by side in one run.\n")
-        L.append("| case | run | pieces | modes | RMS link 1 tip / amplitude | wall [s] | "
+        L.append("| case | run | pieces | modes | RMS link 1 tip / amplitude | wall [s] | steps | "
                  "RFE m for equal accuracy | speed-up |")
-        L.append("|---|---|---|---|---|---|---|---|")
-        for case, key, k, modes, rel, wall, m_needed, sp in arm_rows:
+        L.append("|---|---|---|---|---|---|---|---|---|")
+        for case, key, k, modes, rel, wall, m_needed, sp, steps in arm_rows:
             L.append(f"| {links[case]['theta_rad']:g} rad ({100 * links[case]['amplitude']['tip1_m'] / links['arm']['L1_m']:.0f} % of L) "
                      f"| {key} | {k} | {modes or 'FE'} | {100 * rel:.3f} % | {wall:.2f} | "
-                     f"{m_needed:.0f} | {sp:.1f}x |")
+                     f"{steps} | {m_needed:.0f} | {sp:.1f}x |")
         L.append("")
+        for case, v in speedups.items():
+            f = v["rfe_finest"]
+            L.append(
+                f"Theta = {links[case]['theta_rad']:g} rad: the best split run is `{v['run']}` "
+                f"({v['steps']} steps), {v['speedup']:.1f}x faster than the RFE chain of the "
+                f"same error (m = {v['rfe_m_equal_accuracy']:.0f} per link, "
+                f"{v['rfe_wall_equal_accuracy_s']:.0f} s from the finest chain's "
+                f"{f['wall_s']:.1f} s and {f['steps']} steps at m = {f['m']}, cost going like "
+                f"m^{v['rfe_cost_exponent']:.2f}).\n")
     failed = links.get("failed_runs", {})
     if failed:
         L.append("**Runs that failed** (reported, not hidden): " + "; ".join(
@@ -153,6 +170,10 @@ def main():
                            "shortening_error": r["shortening_error"]} for r in el],
              "elastica_observed_order_k4_k8": {f"{p:g}": o for p, o in orders.items()},
              "arm": speedups,
+             "arm_runs": [{"case": c, "run": key, "pieces": k, "modes": modes,
+                           "relative_error": rel, "wall_s": wall, "steps": steps,
+                           "rfe_m_equal_accuracy": m_needed, "speedup": sp}
+                          for c, key, k, modes, rel, wall, m_needed, sp, steps in arm_rows],
              "failed_runs": failed}
     if speedups:
         entry["arm_speedup_large_amplitude"] = min(v["speedup"] for v in speedups.values())

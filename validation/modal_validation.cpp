@@ -415,7 +415,8 @@ int main(int argc, char** argv) {
             std::printf("E2. fastest eigenvalue of the links validation's arm at rest:");
             for (const Model& m : {Model{"rfe_m16", 16, 0, 1, 0}, Model{"flexbeam_n4", 0, 4, 1, 0},
                                    Model{"flexbeam_n8_k2_modal2", 0, 8, 2, 2},
-                                   Model{"flexbeam_n8_k4_modal2", 0, 8, 4, 2}}) {
+                                   Model{"flexbeam_n8_k4_modal2", 0, 8, 4, 2},
+                                   Model{"flexbeam_n8_k8_modal2", 0, 8, 8, 2}}) {
                 test::TwoLinkArm arm(m.chain, m.elements, 0.0, SimTK::Vec3(0), m.frames, m.modes);
                 const ModalAnalysis a = analyzeModes(arm.system, arm.state());
                 double fastest = 0;

@@ -67,7 +67,7 @@ set_name=quick
 [ "${#full[@]}" -gt 0 ] && set_name=full
 timing="$out/step_seconds_$set_name.txt"
 if [ "$set_name" = quick ]; then
-    estimate=(40 55 50 18 135) # a first run (nothing cached yet), 2 cores
+    estimate=(40 67 50 18 135) # a first run (nothing cached yet), 2 cores
 else
     estimate=(600 300 120 200 2400) # rough: the full set was not timed end to end
 fi

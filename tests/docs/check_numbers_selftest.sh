@@ -4,20 +4,21 @@
 # missing file are each reported and make it exit 1. A wall time ('machine'
 # marker) that differs from the quoted one, by 2x or by 0.5x, passes and is
 # printed beside the quoted figure; a wall time checked with a tolerance is
-# refused.
+# refused (a frequency in rad/s, key ending in rad_s, is not a wall time).
 set -u
 checker="$1"
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 cat > "$dir/performance.json" <<'JSON'
 {"histories": {"recorder_over_stepto": 0.041, "ex42_best_1pct_s": 0.0123},
- "rhs": {"n": [4, 8, 16]},
+ "rhs": {"n": [4, 8, 16], "fastest_rad_s": 6.175e4},
  "frontier": [{"variant": "n4", "case": "a", "wall_s": 3.5, "steps": 1200},
               {"variant": "n4", "case": "b", "wall_s": 1.25, "steps": 800}]}
 JSON
 cat > "$dir/good.md" <<'MD'
 ratio **0.04**<!-- check performance.json histories.recorder_over_stepto 25% -->,
-n = 16<!-- check performance.json rhs.n.2 0% -->, case b in 800 steps<!-- check performance.json frontier[variant=n4,case=b].steps 1% -->.
+n = 16<!-- check performance.json rhs.n.2 0% -->, case b in 800 steps<!-- check performance.json frontier[variant=n4,case=b].steps 1% -->,
+fastest 6.18e4 rad/s<!-- check performance.json rhs.fastest_rad_s 2% -->.
 MD
 # The same figures with wall times quoted from a machine twice as slow and
 # one twice as fast as this "run".
@@ -37,7 +38,7 @@ fail=0
 if ! /usr/bin/python3 "$checker" "$dir" "$dir/good.md" > "$dir/good.log"; then
     echo "FAIL: figures within their tolerance were rejected"; cat "$dir/good.log"; fail=1
 fi
-grep -q "3 quoted figures checked, 0 machine-dependent figures reported, 0 problems" "$dir/good.log" ||
+grep -q "4 quoted figures checked, 0 machine-dependent figures reported, 0 problems" "$dir/good.log" ||
     { echo "FAIL: good.log"; cat "$dir/good.log"; fail=1; }
 if ! /usr/bin/python3 "$checker" "$dir" "$dir/times.md" > "$dir/times.log"; then
     echo "FAIL: wall times that differ from the quoted ones made the check fail"
