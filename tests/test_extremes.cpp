@@ -123,10 +123,8 @@ TEST(Gravity, BeamsFeelTheSystemsForceGravityFromTheState) {
 // stiffness-proportional damping b2 to its static equilibrium, split into 4
 // frames as unsplit, in as many steps. (Before the pieces used the exact
 // field's inertia the split run did not finish: the junction's lifted
-// inertia made the right-hand side non-smooth.) Tighter than about 1e-5 the
-// split run stalls once at rest: CPodes' difference-quotient Jacobian
-// perturbs a velocity by sqrt(eps) |u|, which at rest falls below the
-// round-off of the split beam's right-hand side (README, "Large deflection").
+// inertia made the right-hand side non-smooth.) Tighter accuracies are in
+// CPodesAtTightAccuracy below.
 TEST(Implicit, CPodesSettlesASplitDampedBeamToItsStaticEquilibrium) {
     const BeamSection s = unitSection();
     const SimTK::Vec3 g(0, -3, 0);
@@ -161,6 +159,95 @@ TEST(Implicit, CPodesSettlesASplitDampedBeamToItsStaticEquilibrium) {
     EXPECT_NEAR(one.tip, one.statics, 1e-4 * std::abs(one.statics));
     EXPECT_NEAR(four.tip, four.statics, 1e-4 * std::abs(four.statics));
     EXPECT_LT(four.steps, 1.5 * one.steps);
+}
+
+// The heavy damped cantilever of the test above, at accuracies 1e-6 and
+// 1e-8, and its dynamics. CPodes' difference-quotient Jacobian perturbs a
+// velocity at rest by ~1e-16 or less; the coupling keeps the damping forces'
+// share apart from the static loads (BeamDynamics::Share), so that this tiny
+// increment is not lost in the round-off of the junction loads (before, the
+// split beam's velocity columns were 13x off at a 1e-16 increment, 4.7e-3
+// unsplit, and at 1e-6 the split run stalled at rest from t = 18.8 s with
+// "mxstep steps taken"). Every run settles within its step budget, the split
+// one in about the unsplit one's steps; and CPodes at 1e-8 follows the first
+// 1.5 s of the motion as RKM at 1e-10 does (lighter damping there).
+TEST(Implicit, CPodesAtTightAccuracy) {
+    const BeamSection s = unitSection();
+    const SimTK::Vec3 g(0, -3, 0);
+    auto options = [](int k, double b2 = 0.1) {
+        BeamOptions o = unitOptions(8, k);
+        o.divergenceLimit = 10;
+        o.rayleighStiffness = b2;
+        o.rangeLimit = 1e3; // the release from straight is far out of range by design
+        return o;
+    };
+    // Steps to t = 40 s (26 time constants), or -1 past the budget.
+    auto settle = [&](int k, double accuracy, double& tip, double& statics) {
+        Cantilever c(s, options(k), &g);
+        SimTK::State st = c.system.realizeTopology();
+        SimTK::State eq = st;
+        c.beams.solveStaticEquilibrium(eq);
+        c.system.realize(eq, SimTK::Stage::Position);
+        statics = c.beam->getTipDeflection(eq);
+        SimTK::CPodesIntegrator integ(c.system, SimTK::CPodes::BDF, SimTK::CPodes::Newton);
+        integ.setAccuracy(accuracy);
+        integ.setReturnEveryInternalStep(true);
+        integ.initialize(st);
+        const int budget = 5000;
+        while (integ.getTime() < 40.0 && integ.getNumStepsTaken() < budget)
+            integ.stepTo(40.0);
+        c.system.realize(integ.getState(), SimTK::Stage::Position);
+        tip = c.beam->getTipDeflection(integ.getState());
+        std::printf("accuracy %.0e, k = %d: t = %.2f s after %d CPodes steps, tip %.9f m, "
+                    "static %.9f m\n",
+                    accuracy, k, integ.getTime(), integ.getNumStepsTaken(), tip, statics);
+        return integ.getTime() >= 40.0 ? integ.getNumStepsTaken() : -1;
+    };
+    for (double accuracy : {1e-6, 1e-8}) {
+        double tip1 = 0, static1 = 0, tip4 = 0, static4 = 0;
+        const int one = settle(1, accuracy, tip1, static1);
+        const int four = settle(4, accuracy, tip4, static4);
+        ASSERT_GT(one, 0) << "unsplit, accuracy " << accuracy;
+        ASSERT_GT(four, 0) << "4 frames, accuracy " << accuracy;
+        EXPECT_NEAR(tip1, static1, 100 * accuracy * std::abs(static1));
+        EXPECT_NEAR(tip4, static4, 100 * accuracy * std::abs(static4));
+        EXPECT_LT(four, 1.5 * one) << "accuracy " << accuracy;
+    }
+    // Dynamics: the tip over the first 1.5 s (first period about 2.6 s),
+    // CPodes at 1e-8 against Runge-Kutta-Merson at 1e-10, split in 4 frames,
+    // with b2 = 1e-3 (at 0.1 the highest modes' damping rate, ~1e6 1/s,
+    // holds RKM to microsecond steps: minutes).
+    auto history = [&](bool implicit) {
+        Cantilever c(s, options(4, 1e-3), &g);
+        SimTK::State st = c.system.realizeTopology();
+        std::unique_ptr<SimTK::Integrator> integ;
+        if (implicit)
+            integ = std::make_unique<SimTK::CPodesIntegrator>(c.system, SimTK::CPodes::BDF,
+                                                              SimTK::CPodes::Newton);
+        else
+            integ = std::make_unique<SimTK::RungeKuttaMersonIntegrator>(c.system);
+        integ->setAccuracy(implicit ? 1e-8 : 1e-10);
+        SimTK::TimeStepper ts(c.system, *integ);
+        ts.initialize(st);
+        std::vector<double> tips;
+        for (int i = 1; i <= 15; ++i) {
+            ts.stepTo(0.1 * i);
+            c.system.realize(integ->getState(), SimTK::Stage::Position);
+            tips.push_back(c.beam->getTipDeflection(integ->getState()));
+        }
+        return tips;
+    };
+    const std::vector<double> bdf = history(true), rk = history(false);
+    double worst = 0, amplitude = 0;
+    for (std::size_t i = 0; i < rk.size(); ++i) {
+        worst = std::max(worst, std::abs(bdf[i] - rk[i]));
+        amplitude = std::max(amplitude, std::abs(rk[i]));
+    }
+    std::printf("dynamics, 4 frames: CPodes 1e-8 vs RKM 1e-10, worst tip difference %.2e m of "
+                "%.3f m\n",
+                worst, amplitude);
+    EXPECT_GT(amplitude, 0.3);
+    EXPECT_LT(worst, 1e-5 * amplitude);
 }
 
 // The static solve on the heavy elastica (a cantilever under its own weight,

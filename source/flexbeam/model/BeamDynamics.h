@@ -42,6 +42,22 @@ struct BeamDynamics {
     std::vector<PortDynamics> ports;
     /** 6p x 6p port compliance: block (j, k) = dA_Sj / dW_k (symmetric). */
     Eigen::MatrixXd C;
+    /** The affine terms qdd0, W0 and the ports' a0 of a beam with Rayleigh
+    damping, in two shares computed apart: the damping force -C qd alone
+    through the same operators, and everything else. The totals above are
+    their sums. Kept for the coupling (BeamSubsystem), whose difference
+    quotients at rest (an implicit integrator's Jacobian, increments near
+    1e-16) must see the damping's small, exactly linear terms without the
+    round-off of the large static ones they would otherwise be added to. */
+    struct Share {
+        Eigen::VectorXd qdd0;           ///< this share of qdd0
+        Vector6d W0 = Vector6d::Zero(); ///< this share of W0
+        std::vector<Vector6d> a0;       ///< this share of each port's a0, one per port
+    };
+    Share rest;    ///< all but the damping; empty (qdd0.size() == 0) without damping
+    Share damping; ///< the damping -C qd alone; empty without damping
+    /** True if the shares are filled (the beam has Rayleigh damping). */
+    bool hasDampingShare() const { return damping.qdd0.size() > 0; }
     /** qdd for a given effective hub acceleration A (in F), no port loads. */
     Eigen::VectorXd accelerations(const Vector6d& A) const { return qdd0 - Y * A; }
     /** qdd with the wrenches @p W (one per port) applied at the ports. */

@@ -56,8 +56,10 @@ BeamDynamics evaluateEquations(const Ops& ops, const BeamOptions& o,
     for (int c = 0; c < 3; ++c)
         if (w[c] != 0 && !isEmpty(k.Ga[c]))
             f -= (2 * w[c]) * mul(k.Ga[c], qd);
+    Eigen::VectorXd fd; // the Rayleigh damping alone (BeamDynamics::Share)
     if (!isEmpty(ops.damping))
-        f -= mul(ops.damping, qd);
+        fd = -mul(ops.damping, qd);
+    const bool split = fd.size() > 0;
 
     // Applied (drag) forces on the coordinates and on the hub.
     const DragForces drag = dragForces(ops, o, q, qd, V);
@@ -69,7 +71,13 @@ BeamDynamics evaluateEquations(const Ops& ops, const BeamOptions& o,
     // Accelerations: only the q-dependent parts of E need a solve; M^-1 of
     // the constant parts is precomputed.
     BeamDynamics d;
-    d.qdd0 = ops.massFactor.solve(f);
+    if (split) {
+        d.rest.qdd0 = ops.massFactor.solve(f);
+        d.damping.qdd0 = ops.massFactor.solve(fd);
+        d.qdd0 = d.rest.qdd0 + d.damping.qdd0;
+    } else {
+        d.qdd0 = ops.massFactor.solve(f);
+    }
     d.Y = ops.constantY;
     for (int c = 0; c < 3; ++c) {
         if (s.gq[c].size() > 0)
@@ -77,7 +85,15 @@ BeamDynamics evaluateEquations(const Ops& ops, const BeamOptions& o,
         if (s.c2q[kCx + c].size() > 0)
             d.Y.col(3 + c) += ops.massFactor.solve(s.c2q[kCx + c]);
     }
-    d.W0 = W - s.E.transpose() * d.qdd0;
+    if (split) {
+        d.rest.W0 = W - s.E.transpose() * d.rest.qdd0;
+        d.damping.W0 = -(s.E.transpose() * d.damping.qdd0);
+        d.W0 = d.rest.W0 + d.damping.W0;
+        d.rest.a0.resize(ops.bodies.size());
+        d.damping.a0.resize(ops.bodies.size());
+    } else {
+        d.W0 = W - s.E.transpose() * d.qdd0;
+    }
     d.Lambda = -s.A + s.E.transpose().lazyProduct(d.Y);
 
     // Ports: a wrench W_j on the beam at S_j enters the q equations as
@@ -95,7 +111,14 @@ BeamDynamics evaluateEquations(const Ops& ops, const BeamOptions& o,
                                             : Eigen::VectorXd();
         PortDynamics& pd = d.ports[j];
         pd.Z = portResponse(body, ports[j], minvDsq);
-        pd.a0 = sectionJacobianTimes(body, sections[j], ports[j], d.qdd0) + ports[j].kappa;
+        if (split) {
+            d.rest.a0[j] =
+                sectionJacobianTimes(body, sections[j], ports[j], d.rest.qdd0) + ports[j].kappa;
+            d.damping.a0[j] = sectionJacobianTimes(body, sections[j], ports[j], d.damping.qdd0);
+            pd.a0 = d.rest.a0[j] + d.damping.a0[j];
+        } else {
+            pd.a0 = sectionJacobianTimes(body, sections[j], ports[j], d.qdd0) + ports[j].kappa;
+        }
         pd.P = ports[j].T - sectionJacobianTimes(body, sections[j], ports[j], d.Y);
         pd.R = ports[j].T.transpose() - s.E.transpose().lazyProduct(pd.Z);
     }

@@ -16,18 +16,34 @@ BeamDynamics evaluateExactEquations(const Ops& ops, const ExactField& field,
     const ExactInertia ex = exactInertia(field, o, q, qd, V);
     // q equations: M(q) qdd + E(q) A + h_q = -K q - C qd + Q_drag.
     Eigen::VectorXd f = ex.dragOnCoordinates - ex.hq - mul(ops.stiffness, q);
+    Eigen::VectorXd fd; // the Rayleigh damping alone (BeamDynamics::Share)
     if (!isEmpty(ops.damping))
-        f -= mul(ops.damping, qd);
+        fd = -mul(ops.damping, qd);
+    const bool split = fd.size() > 0;
     const Eigen::LLT<Eigen::MatrixXd> llt(ex.M);
     if (llt.info() != Eigen::Success)
         throw std::runtime_error(
             "flexbeam: the beam's mass matrix of the exact field is not positive definite "
             "(non-finite coordinates?)");
     BeamDynamics d;
-    d.qdd0 = llt.solve(f);
+    if (split) {
+        d.rest.qdd0 = llt.solve(f);
+        d.damping.qdd0 = llt.solve(fd);
+        d.qdd0 = d.rest.qdd0 + d.damping.qdd0;
+    } else {
+        d.qdd0 = llt.solve(f);
+    }
     d.Y = llt.solve(ex.E);
     // Hub: W = -(A_rig A + E^T qdd + h_A) + W_drag.
-    d.W0 = ex.dragOnHub - ex.hA - ex.E.transpose() * d.qdd0;
+    if (split) {
+        d.rest.W0 = ex.dragOnHub - ex.hA - ex.E.transpose() * d.rest.qdd0;
+        d.damping.W0 = -(ex.E.transpose() * d.damping.qdd0);
+        d.W0 = d.rest.W0 + d.damping.W0;
+        d.rest.a0.resize(field.numPorts);
+        d.damping.a0.resize(field.numPorts);
+    } else {
+        d.W0 = ex.dragOnHub - ex.hA - ex.E.transpose() * d.qdd0;
+    }
     d.Lambda = -ex.A + ex.E.transpose() * d.Y;
     // Ports: a wrench W_j at S_j enters the q equations as J_j^T W_j and the
     // hub's as T_j^T W_j.
@@ -37,7 +53,13 @@ BeamDynamics evaluateExactEquations(const Ops& ops, const ExactField& field,
         const BodyKinematics& k = ex.ports[j];
         PortDynamics& pd = d.ports[j];
         pd.Z = llt.solve(Eigen::MatrixXd(k.J.transpose()));
-        pd.a0 = k.J * d.qdd0 + k.port.kappa;
+        if (split) {
+            d.rest.a0[j] = k.J * d.rest.qdd0 + k.port.kappa;
+            d.damping.a0[j] = k.J * d.damping.qdd0;
+            pd.a0 = d.rest.a0[j] + d.damping.a0[j];
+        } else {
+            pd.a0 = k.J * d.qdd0 + k.port.kappa;
+        }
         pd.P = k.port.T - k.J * d.Y;
         pd.R = k.port.T.transpose() - ex.E.transpose() * pd.Z;
     }

@@ -78,7 +78,8 @@ void blockRowProduct(const Matrix6d& A, const XType& X,
     }
 }
 
-// Solves A x = b in place (x overwrites b; A is destroyed) by Gaussian
+// Solves A x = b and A z = c in place (x overwrites b, z c; A is destroyed;
+// c is the damping share's right-hand side, BeamDynamics::Share) by Gaussian
 // elimination with partial pivoting: the coupled system is small (6 per
 // touched body plus the attachment rows) and Eigen's blocked LU costs more in
 // overhead than in arithmetic at that size. The update runs down A's columns
@@ -86,10 +87,10 @@ void blockRowProduct(const Matrix6d& A, const XType& X,
 // row, many for beams in floating frames (a piece's
 // junction row couples only its hub and its ancestors' ports): the same
 // products and differences as the textbook row-by-row loop, so the same
-// rounding. Returns false, with A and b unusable, if a pivot is negligible
+// rounding. Returns false, with A, b and c unusable, if a pivot is negligible
 // against the matrix: the system is then rank deficient (a user constraint
 // duplicating an attachment direction).
-bool solveInPlace(Eigen::MatrixXd& A, Eigen::VectorXd& b) {
+bool solveInPlace(Eigen::MatrixXd& A, Eigen::VectorXd& b, Eigen::VectorXd& c) {
     const int n = int(A.rows());
     const double tiny = 1e-12 * A.cwiseAbs().maxCoeff();
     for (int k = 0; k < n; ++k) {
@@ -103,6 +104,7 @@ bool solveInPlace(Eigen::MatrixXd& A, Eigen::VectorXd& b) {
             for (int j = k; j < n; ++j)
                 std::swap(A(k, j), A(p, j));
             std::swap(b[k], b[p]);
+            std::swap(c[k], c[p]);
         }
         const double pivot = A(k, k);
         const int m = n - k - 1; // rows below the pivot
@@ -119,17 +121,20 @@ bool solveInPlace(Eigen::MatrixXd& A, Eigen::VectorXd& b) {
             for (int i = 0; i < m; ++i)
                 a[i] -= f[i] * akj;
         }
-        const double bk = b[k];
-        if (bk != 0)
-            for (int i = 0; i < m; ++i)
-                b[k + 1 + i] -= f[i] * bk;
+        for (Eigen::VectorXd* r : {&b, &c}) {
+            const double rk = (*r)[k];
+            if (rk != 0)
+                for (int i = 0; i < m; ++i)
+                    (*r)[k + 1 + i] -= f[i] * rk;
+        }
     }
-    for (int k = n - 1; k >= 0; --k) {
-        double v = b[k];
-        for (int j = k + 1; j < n; ++j)
-            v -= A(k, j) * b[j];
-        b[k] = v / A(k, k);
-    }
+    for (Eigen::VectorXd* r : {&b, &c})
+        for (int k = n - 1; k >= 0; --k) {
+            double v = (*r)[k];
+            for (int j = k + 1; j < n; ++j)
+                v -= A(k, j) * (*r)[j];
+            (*r)[k] = v / A(k, k);
+        }
     return true;
 }
 
@@ -258,6 +263,21 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
     L.setZero(6 * T, N);
     Gatt.setZero(nLambda, N);
     gatt.setZero(nLambda);
+    // The damping shares (BeamDynamics::Share): the beams' damping forces
+    // alone, solved apart from the rest so that their small, linear effect is
+    // not rounded with the large static loads (an implicit integrator's
+    // difference quotients at rest).
+    Eigen::VectorXd& Fcd = ws.Fcd;
+    Eigen::VectorXd& gattd = ws.gattd;
+    Fcd.setZero(6 * T);
+    gattd.setZero(nLambda);
+    // A beam's affine terms in its two shares (all in the rest without damping).
+    auto restA0 = [](const BeamDynamics& d, int j) -> const Vector6d& {
+        return d.hasDampingShare() ? d.rest.a0[j] : d.ports[j].a0;
+    };
+    auto dampingA0 = [](const BeamDynamics& d, int j) -> Vector6d {
+        return d.hasDampingShare() ? d.damping.a0[j] : Vector6d::Zero();
+    };
     std::vector<RootKinematics>& kin = ws.kinematics;
     kin.resize(nb);
 
@@ -292,6 +312,7 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
             bc.kappa.tail<3>() = R_FG * (toEigen(w % (w % p_G)) - g_G);
             bc.G.middleCols<6>(6 * hubSlot_[b]) = bc.Phi;
             bc.h = bc.kappa;
+            bc.hd.setZero();
         } else {
             // The parent's section acceleration, turned into F's axes (F's
             // origin is the section's, so no shift).
@@ -311,7 +332,8 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
             blockRowProduct(R6, GS, ws.T6);
             bc.G = ws.T6;
             Cport = R6 * pc.dynamics.C.block<6, 6>(6 * j, 6 * j) * R6.transpose();
-            bc.h = R6 * (port.a0 + port.P * pc.h);
+            bc.h = R6 * (restA0(pc.dynamics, j) + port.P * pc.h);
+            bc.hd = R6 * (dampingA0(pc.dynamics, j) + port.P * pc.hd);
             bc.Phi.setZero();
             bc.Phi.block<3, 3>(0, 0) = bc.Phi.block<3, 3>(3, 3) = R_FG;
             bc.kappa.setZero();
@@ -329,10 +351,13 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
             const Eigen::Matrix<double, 6, Eigen::Dynamic> Dm = directions(b, m);
             Q.middleCols(lambdaAt[b][m], Dm.cols()) += d.ports[m].R * Dm;
         }
-        const Vector6d Wc = d.W0 + Lambda * bc.h;
+        const Vector6d Wc = (d.hasDampingShare() ? d.rest.W0 : d.W0) + Lambda * bc.h;
+        const Vector6d Wcd =
+            (d.hasDampingShare() ? d.damping.W0 : Vector6d::Zero()) + Lambda * bc.hd;
         if (p < 0) {
             const int h = 6 * hubSlot_[b];
             Fc.segment<6>(h) += bc.Phi.transpose() * Wc;
+            Fcd.segment<6>(h) += bc.Phi.transpose() * Wcd;
             blockRowProduct(bc.Phi.transpose(), Q, ws.T6);
             L.middleRows<6>(h) += ws.T6;
         } else {
@@ -346,6 +371,7 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
             Gatt.middleRows<6>(row) -= ws.T6;
             Gatt.block<6, 6>(row, col) += Matrix6d::Identity();
             gatt.segment<6>(row) = R6t * Wc;
+            gattd.segment<6>(row) = R6t * Wcd;
         }
 
         const int nc = int(r.carried.size());
@@ -382,7 +408,8 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
             const double wc = c.stabilizationRate;
             const Vector6d stab = 2 * wc * att.velocityError + wc * wc * att.poseError;
             gatt.segment(row, dj) =
-                D.transpose() * (port.a0 + port.P * bc.h + gF - att.kappa - stab);
+                D.transpose() * (restA0(d, j) + port.P * bc.h + gF - att.kappa - stab);
+            gattd.segment(row, dj) = D.transpose() * (dampingA0(d, j) + port.P * bc.hd);
         }
     }
 
@@ -490,18 +517,31 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
     rhs.resize(N);
     rhs.head(6 * T) = A0 + PhiSys * Fc;
     rhs.tail(nLambda) = gatt;
+    Eigen::VectorXd& rhsd = ws.rhsd;
+    rhsd.resize(N);
+    rhsd.head(6 * T) = PhiSys * Fcd;
+    rhsd.tail(nLambda) = gattd;
     Eigen::VectorXd& y = ws.y;
+    Eigen::VectorXd& yd = ws.yd;
     y = rhs;
+    yd = rhsd;
     if (hasEnabledConstraints(s)) {
         y = solveRankDeficient(S, rhs);
+        yd = solveRankDeficient(S, rhsd);
     } else {
         ws.work = S;
-        if (!solveInPlace(ws.work, y))
+        if (!solveInPlace(ws.work, y, yd)) {
             y = solveRankDeficient(S, rhs);
+            yd = solveRankDeficient(S, rhsd);
+        }
     }
     Eigen::VectorXd& F = ws.F;
     F.noalias() = L * y;
     F += Fc;
+    Eigen::VectorXd& Fd = ws.Fd;
+    Fd.noalias() = L * yd;
+    Fd += Fcd;
+    F += Fd;
     for (int t = 0; t < T; ++t)
         if (!F.segment<6>(6 * t).allFinite()) {
             std::ostringstream os;
@@ -516,10 +556,15 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
         out[touched_[t]] += toSpatialVec(F.segment<6>(6 * t));
     for (int b = 0; b < nb; ++b) {
         const int np = int(cache.beams[b].dynamics.ports.size());
-        cache.beams[b].portWrench.resize(np);
+        BeamCache& bc = cache.beams[b];
+        bc.portWrench.resize(np);
+        bc.restWrench.resize(np);
+        bc.dampingWrench.resize(np);
         for (int m = 0; m < np; ++m) {
             const Eigen::Matrix<double, 6, Eigen::Dynamic> D = directions(b, m);
-            cache.beams[b].portWrench[m] = D * y.segment(lambdaAt[b][m], D.cols());
+            bc.restWrench[m] = D * y.segment(lambdaAt[b][m], D.cols());
+            bc.dampingWrench[m] = D * yd.segment(lambdaAt[b][m], D.cols());
+            bc.portWrench[m] = bc.restWrench[m] + bc.dampingWrench[m];
         }
     }
     return 0;
@@ -533,8 +578,19 @@ int BeamSubsystem::Guts::realizeSubsystemAccelerationImpl(const State& s) const 
     Vector& zdot = updZDot(s);
     for (int b = 0; b < numBeams(); ++b) {
         const BeamCache& bc = cache.beams[b];
-        const Eigen::VectorXd qdd =
-            bc.dynamics.accelerations(rootAcceleration(s, b), bc.portWrench);
+        // The two shares apart (BeamDynamics::Share), summed last.
+        const BeamDynamics& d = bc.dynamics;
+        Vector6d Ar, Ad;
+        rootAccelerationShares(s, b, Ar, Ad);
+        Eigen::VectorXd qdd = (d.hasDampingShare() ? d.rest.qdd0 : d.qdd0) - d.Y * Ar;
+        Eigen::VectorXd qddd = -(d.Y * Ad);
+        if (d.hasDampingShare())
+            qddd += d.damping.qdd0;
+        for (std::size_t m = 0; m < bc.restWrench.size() && m < d.ports.size(); ++m) {
+            qdd += d.ports[m].Z * bc.restWrench[m];
+            qddd += d.ports[m].Z * bc.dampingWrench[m];
+        }
+        qdd += qddd;
         const Eigen::VectorXd v = qd(s, b);
         const int n = int(v.size());
         for (int i = 0; i < n; ++i) {
@@ -565,6 +621,39 @@ Vector6d BeamSubsystem::Guts::rootAcceleration(const State& s, int b) const {
     A.head<3>() = bc.R_FP * A_S.head<3>();
     A.tail<3>() = bc.R_FP * A_S.tail<3>();
     return A;
+}
+
+void BeamSubsystem::Guts::rootAccelerationShares(const State& s, int b, Vector6d& rest,
+                                                 Vector6d& damping) const {
+    const DynamicsCache& cache =
+        Value<DynamicsCache>::downcast(getCacheEntry(s, dynamicsCache_)).get();
+    const BeamCache& bc = cache.beams[b];
+    const int p = beams_[b].parent;
+    if (p < 0) {
+        rest = bc.Phi * toEigen(matter().getMobilizedBody(beams_[b].hub).getBodyAcceleration(s)) +
+               bc.kappa;
+        damping.setZero();
+        return;
+    }
+    const BeamCache& pc = cache.beams[p];
+    const BeamDynamics& pd = pc.dynamics;
+    const int j = portInParent(b);
+    const PortDynamics& port = pd.ports[j];
+    Vector6d Ar, Ad;
+    rootAccelerationShares(s, p, Ar, Ad);
+    Vector6d Sr = (pd.hasDampingShare() ? pd.rest.a0[j] : port.a0) + port.P * Ar;
+    Vector6d Sd = port.P * Ad;
+    if (pd.hasDampingShare())
+        Sd += pd.damping.a0[j];
+    for (std::size_t m = 0; m < pc.restWrench.size(); ++m) {
+        Sr += pd.C.block<6, 6>(6 * j, 6 * int(m)) * pc.restWrench[m];
+        Sd += pd.C.block<6, 6>(6 * j, 6 * int(m)) * pc.dampingWrench[m];
+    }
+    for (Vector6d* A : {&rest, &damping}) {
+        const Vector6d& S = A == &rest ? Sr : Sd;
+        A->head<3>() = bc.R_FP * S.head<3>();
+        A->tail<3>() = bc.R_FP * S.tail<3>();
+    }
 }
 
 BeamSubsystem::Guts::LoadState BeamSubsystem::Guts::loadState(const State& s, int b,

@@ -88,12 +88,19 @@ public:
         Matrix6d Phi; // A_F = Phi * A_B + kappa (F frame <- hub body, Ground)
         Vector6d kappa;
         std::vector<Vector6d> portWrench; // W_j on the beam at its ports (F axes, at S_j)
+        /** portWrench in the shares of BeamDynamics::Share: the response to
+        the beams' damping forces alone (dampingWrench) and to all the rest
+        (restWrench), solved apart; portWrench is their sum. */
+        std::vector<Vector6d> restWrench, dampingWrench;
         /** A child beam: R_FP, its F's axes from its parent's F axes (the
         parent's section rotation at the station, then R_SF). */
         Eigen::Matrix3d R_FP = Eigen::Matrix3d::Identity();
         /** Row block of the coupled solve: A_F = G y + h (y the unknowns). */
         Eigen::MatrixXd G;
         Vector6d h;
+        /** The damping share of h (BeamDynamics::Share): A_F = G y + h + hd,
+        with the damping's unknowns solved apart. */
+        Vector6d hd = Vector6d::Zero();
         /** A child beam: the largest eigenvalue of the inertia its massless
         root frame was given to keep the junction solvable (0 when the
         child's second-order articulated inertia is positive
@@ -113,6 +120,8 @@ public:
         std::vector<RootKinematics> kinematics;
         Eigen::Matrix<double, 6, Eigen::Dynamic> Q, GS, T6;
         Eigen::VectorXd Fc, gatt, A0, rhs, y, F;
+        /** The damping share of Fc, gatt, rhs and y (BeamDynamics::Share). */
+        Eigen::VectorXd Fcd, gattd, rhsd, yd, Fd;
         Eigen::MatrixXd L, Gatt, PhiSys, Je, MinvJt, Me, S, work;
         SimTK::Vector udot;
         SimTK::Vector_<SimTK::SpatialVec> A_GB;
@@ -213,6 +222,11 @@ public:
     (Stage::Acceleration), from the hub's Simbody acceleration, or for a
     child beam from its parent's and the solved port wrenches. */
     Vector6d rootAcceleration(const SimTK::State& s, int b) const;
+    /** rootAcceleration() in the two shares of BeamDynamics::Share: @p rest
+    from all but the beams' damping (a root beam's whole hub acceleration),
+    @p damping from the damping forces alone. */
+    void rootAccelerationShares(const SimTK::State& s, int b, Vector6d& rest,
+                                Vector6d& damping) const;
     FrameMotion frameMotion(const SimTK::State& s, int b) const {
         return rootKinematics(s, b).V;
     }
