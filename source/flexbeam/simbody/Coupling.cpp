@@ -603,24 +603,9 @@ int BeamSubsystem::Guts::realizeSubsystemAccelerationImpl(const State& s) const 
 }
 
 Vector6d BeamSubsystem::Guts::rootAcceleration(const State& s, int b) const {
-    const DynamicsCache& cache =
-        Value<DynamicsCache>::downcast(getCacheEntry(s, dynamicsCache_)).get();
-    const BeamCache& bc = cache.beams[b];
-    const int p = beams_[b].parent;
-    if (p < 0)
-        return bc.Phi * toEigen(matter().getMobilizedBody(beams_[b].hub).getBodyAcceleration(s)) +
-               bc.kappa;
-    // The parent's section acceleration with the solved port wrenches.
-    const BeamCache& pc = cache.beams[p];
-    const int j = portInParent(b);
-    const PortDynamics& port = pc.dynamics.ports[j];
-    Vector6d A_S = port.a0 + port.P * rootAcceleration(s, p);
-    for (std::size_t m = 0; m < pc.portWrench.size(); ++m)
-        A_S += pc.dynamics.C.block<6, 6>(6 * j, 6 * int(m)) * pc.portWrench[m];
-    Vector6d A;
-    A.head<3>() = bc.R_FP * A_S.head<3>();
-    A.tail<3>() = bc.R_FP * A_S.tail<3>();
-    return A;
+    Vector6d rest, damping;
+    rootAccelerationShares(s, b, rest, damping);
+    return rest + damping;
 }
 
 void BeamSubsystem::Guts::rootAccelerationShares(const State& s, int b, Vector6d& rest,
