@@ -58,6 +58,18 @@ struct BeamDynamics {
     Share damping; ///< the damping -C qd alone; empty without damping
     /** True if the shares are filled (the beam has Rayleigh damping). */
     bool hasDampingShare() const { return damping.qdd0.size() > 0; }
+    /** The rest share of qdd0 (all of it without damping). */
+    const Eigen::VectorXd& restQdd0() const { return hasDampingShare() ? rest.qdd0 : qdd0; }
+    /** The rest share of W0 (all of it without damping). */
+    const Vector6d& restW0() const { return hasDampingShare() ? rest.W0 : W0; }
+    /** The rest share of port @p j's a0 (all of it without damping). */
+    const Vector6d& restA0(int j) const { return hasDampingShare() ? rest.a0[j] : ports[j].a0; }
+    /** The damping share of W0 (zero without damping). */
+    Vector6d dampingW0() const { return hasDampingShare() ? damping.W0 : Vector6d::Zero(); }
+    /** The damping share of port @p j's a0 (zero without damping). */
+    Vector6d dampingA0(int j) const {
+        return hasDampingShare() ? damping.a0[j] : Vector6d::Zero();
+    }
     /** qdd for a given effective hub acceleration A (in F), no port loads. */
     Eigen::VectorXd accelerations(const Vector6d& A) const { return qdd0 - Y * A; }
     /** qdd with the wrenches @p W (one per port) applied at the ports. */
@@ -66,6 +78,32 @@ struct BeamDynamics {
         Eigen::VectorXd qdd = accelerations(A);
         for (std::size_t j = 0; j < W.size() && j < ports.size(); ++j)
             qdd += ports[j].Z * W[j];
+        return qdd;
+    }
+    /** qdd from the two shares apart, summed last (Share): the rest share
+    with the hub acceleration @p Ar and port wrenches @p Wr, the damping
+    share with @p Ad and @p Wd (the damping forces' own response). Without
+    damping anywhere (no damping share, @p Ad and @p Wd zero) the rest
+    share alone, as accelerations(Ar, Wr). */
+    Eigen::VectorXd accelerations(const Vector6d& Ar, const std::vector<Vector6d>& Wr,
+                                  const Vector6d& Ad, const std::vector<Vector6d>& Wd) const {
+        Eigen::VectorXd qdd = restQdd0() - Y * Ar;
+        bool damped = hasDampingShare() || !Ad.isZero(0.0);
+        for (std::size_t j = 0; j < Wd.size() && !damped; ++j)
+            damped = !Wd[j].isZero(0.0);
+        if (!damped) {
+            for (std::size_t j = 0; j < Wr.size() && j < ports.size(); ++j)
+                qdd += ports[j].Z * Wr[j];
+            return qdd;
+        }
+        Eigen::VectorXd qddd = -(Y * Ad);
+        if (hasDampingShare())
+            qddd += damping.qdd0;
+        for (std::size_t j = 0; j < Wr.size() && j < ports.size(); ++j) {
+            qdd += ports[j].Z * Wr[j];
+            qddd += ports[j].Z * Wd[j];
+        }
+        qdd += qddd;
         return qdd;
     }
 };

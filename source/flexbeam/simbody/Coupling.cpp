@@ -79,7 +79,8 @@ void blockRowProduct(const Matrix6d& A, const XType& X,
 }
 
 // Solves A x = b and A z = c in place (x overwrites b, z c; A is destroyed;
-// c is the damping share's right-hand side, BeamDynamics::Share) by Gaussian
+// c, if not null, is the damping share's right-hand side,
+// BeamDynamics::Share) by Gaussian
 // elimination with partial pivoting: the coupled system is small (6 per
 // touched body plus the attachment rows) and Eigen's blocked LU costs more in
 // overhead than in arithmetic at that size. The update runs down A's columns
@@ -90,7 +91,7 @@ void blockRowProduct(const Matrix6d& A, const XType& X,
 // rounding. Returns false, with A, b and c unusable, if a pivot is negligible
 // against the matrix: the system is then rank deficient (a user constraint
 // duplicating an attachment direction).
-bool solveInPlace(Eigen::MatrixXd& A, Eigen::VectorXd& b, Eigen::VectorXd& c) {
+bool solveInPlace(Eigen::MatrixXd& A, Eigen::VectorXd& b, Eigen::VectorXd* c) {
     const int n = int(A.rows());
     const double tiny = 1e-12 * A.cwiseAbs().maxCoeff();
     for (int k = 0; k < n; ++k) {
@@ -104,7 +105,8 @@ bool solveInPlace(Eigen::MatrixXd& A, Eigen::VectorXd& b, Eigen::VectorXd& c) {
             for (int j = k; j < n; ++j)
                 std::swap(A(k, j), A(p, j));
             std::swap(b[k], b[p]);
-            std::swap(c[k], c[p]);
+            if (c)
+                std::swap((*c)[k], (*c)[p]);
         }
         const double pivot = A(k, k);
         const int m = n - k - 1; // rows below the pivot
@@ -121,15 +123,17 @@ bool solveInPlace(Eigen::MatrixXd& A, Eigen::VectorXd& b, Eigen::VectorXd& c) {
             for (int i = 0; i < m; ++i)
                 a[i] -= f[i] * akj;
         }
-        for (Eigen::VectorXd* r : {&b, &c}) {
+        for (Eigen::VectorXd* r : {&b, c}) {
+            if (!r)
+                continue;
             const double rk = (*r)[k];
             if (rk != 0)
                 for (int i = 0; i < m; ++i)
                     (*r)[k + 1 + i] -= f[i] * rk;
         }
     }
-    for (Eigen::VectorXd* r : {&b, &c})
-        for (int k = n - 1; k >= 0; --k) {
+    for (Eigen::VectorXd* r : {&b, c})
+        for (int k = n - 1; r && k >= 0; --k) {
             double v = (*r)[k];
             for (int j = k + 1; j < n; ++j)
                 v -= A(k, j) * (*r)[j];
@@ -271,13 +275,7 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
     Eigen::VectorXd& gattd = ws.gattd;
     Fcd.setZero(6 * T);
     gattd.setZero(nLambda);
-    // A beam's affine terms in its two shares (all in the rest without damping).
-    auto restA0 = [](const BeamDynamics& d, int j) -> const Vector6d& {
-        return d.hasDampingShare() ? d.rest.a0[j] : d.ports[j].a0;
-    };
-    auto dampingA0 = [](const BeamDynamics& d, int j) -> Vector6d {
-        return d.hasDampingShare() ? d.damping.a0[j] : Vector6d::Zero();
-    };
+    bool damped = false; // any beam with a damping share
     std::vector<RootKinematics>& kin = ws.kinematics;
     kin.resize(nb);
 
@@ -332,8 +330,8 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
             blockRowProduct(R6, GS, ws.T6);
             bc.G = ws.T6;
             Cport = R6 * pc.dynamics.C.block<6, 6>(6 * j, 6 * j) * R6.transpose();
-            bc.h = R6 * (restA0(pc.dynamics, j) + port.P * pc.h);
-            bc.hd = R6 * (dampingA0(pc.dynamics, j) + port.P * pc.hd);
+            bc.h = R6 * (pc.dynamics.restA0(j) + port.P * pc.h);
+            bc.hd = R6 * (pc.dynamics.dampingA0(j) + port.P * pc.hd);
             bc.Phi.setZero();
             bc.Phi.block<3, 3>(0, 0) = bc.Phi.block<3, 3>(3, 3) = R_FG;
             bc.kappa.setZero();
@@ -351,9 +349,9 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
             const Eigen::Matrix<double, 6, Eigen::Dynamic> Dm = directions(b, m);
             Q.middleCols(lambdaAt[b][m], Dm.cols()) += d.ports[m].R * Dm;
         }
-        const Vector6d Wc = (d.hasDampingShare() ? d.rest.W0 : d.W0) + Lambda * bc.h;
-        const Vector6d Wcd =
-            (d.hasDampingShare() ? d.damping.W0 : Vector6d::Zero()) + Lambda * bc.hd;
+        damped = damped || d.hasDampingShare();
+        const Vector6d Wc = d.restW0() + Lambda * bc.h;
+        const Vector6d Wcd = d.dampingW0() + Lambda * bc.hd;
         if (p < 0) {
             const int h = 6 * hubSlot_[b];
             Fc.segment<6>(h) += bc.Phi.transpose() * Wc;
@@ -408,8 +406,8 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
             const double wc = c.stabilizationRate;
             const Vector6d stab = 2 * wc * att.velocityError + wc * wc * att.poseError;
             gatt.segment(row, dj) =
-                D.transpose() * (restA0(d, j) + port.P * bc.h + gF - att.kappa - stab);
-            gattd.segment(row, dj) = D.transpose() * (dampingA0(d, j) + port.P * bc.hd);
+                D.transpose() * (d.restA0(j) + port.P * bc.h + gF - att.kappa - stab);
+            gattd.segment(row, dj) = D.transpose() * (d.dampingA0(j) + port.P * bc.hd);
         }
     }
 
@@ -517,31 +515,41 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
     rhs.resize(N);
     rhs.head(6 * T) = A0 + PhiSys * Fc;
     rhs.tail(nLambda) = gatt;
+    // The damping share's right-hand side (zero, and not solved, when no
+    // beam is damped).
     Eigen::VectorXd& rhsd = ws.rhsd;
     rhsd.resize(N);
-    rhsd.head(6 * T) = PhiSys * Fcd;
-    rhsd.tail(nLambda) = gattd;
+    if (damped) {
+        rhsd.head(6 * T).noalias() = PhiSys * Fcd;
+        rhsd.tail(nLambda) = gattd;
+    }
     Eigen::VectorXd& y = ws.y;
     Eigen::VectorXd& yd = ws.yd;
     y = rhs;
-    yd = rhsd;
+    yd.setZero(N);
+    if (damped)
+        yd = rhsd;
     if (hasEnabledConstraints(s)) {
         y = solveRankDeficient(S, rhs);
-        yd = solveRankDeficient(S, rhsd);
+        if (damped)
+            yd = solveRankDeficient(S, rhsd);
     } else {
         ws.work = S;
-        if (!solveInPlace(ws.work, y, yd)) {
+        if (!solveInPlace(ws.work, y, damped ? &yd : nullptr)) {
             y = solveRankDeficient(S, rhs);
-            yd = solveRankDeficient(S, rhsd);
+            if (damped)
+                yd = solveRankDeficient(S, rhsd);
         }
     }
     Eigen::VectorXd& F = ws.F;
     F.noalias() = L * y;
     F += Fc;
-    Eigen::VectorXd& Fd = ws.Fd;
-    Fd.noalias() = L * yd;
-    Fd += Fcd;
-    F += Fd;
+    if (damped) {
+        Eigen::VectorXd& Fd = ws.Fd;
+        Fd.noalias() = L * yd;
+        Fd += Fcd;
+        F += Fd;
+    }
     for (int t = 0; t < T; ++t)
         if (!F.segment<6>(6 * t).allFinite()) {
             std::ostringstream os;
@@ -579,18 +587,10 @@ int BeamSubsystem::Guts::realizeSubsystemAccelerationImpl(const State& s) const 
     for (int b = 0; b < numBeams(); ++b) {
         const BeamCache& bc = cache.beams[b];
         // The two shares apart (BeamDynamics::Share), summed last.
-        const BeamDynamics& d = bc.dynamics;
         Vector6d Ar, Ad;
         rootAccelerationShares(s, b, Ar, Ad);
-        Eigen::VectorXd qdd = (d.hasDampingShare() ? d.rest.qdd0 : d.qdd0) - d.Y * Ar;
-        Eigen::VectorXd qddd = -(d.Y * Ad);
-        if (d.hasDampingShare())
-            qddd += d.damping.qdd0;
-        for (std::size_t m = 0; m < bc.restWrench.size() && m < d.ports.size(); ++m) {
-            qdd += d.ports[m].Z * bc.restWrench[m];
-            qddd += d.ports[m].Z * bc.dampingWrench[m];
-        }
-        qdd += qddd;
+        const Eigen::VectorXd qdd =
+            bc.dynamics.accelerations(Ar, bc.restWrench, Ad, bc.dampingWrench);
         const Eigen::VectorXd v = qd(s, b);
         const int n = int(v.size());
         for (int i = 0; i < n; ++i) {
@@ -626,10 +626,8 @@ void BeamSubsystem::Guts::rootAccelerationShares(const State& s, int b, Vector6d
     const PortDynamics& port = pd.ports[j];
     Vector6d Ar, Ad;
     rootAccelerationShares(s, p, Ar, Ad);
-    Vector6d Sr = (pd.hasDampingShare() ? pd.rest.a0[j] : port.a0) + port.P * Ar;
-    Vector6d Sd = port.P * Ad;
-    if (pd.hasDampingShare())
-        Sd += pd.damping.a0[j];
+    Vector6d Sr = pd.restA0(j) + port.P * Ar;
+    Vector6d Sd = pd.dampingA0(j) + port.P * Ad;
     for (std::size_t m = 0; m < pc.restWrench.size(); ++m) {
         Sr += pd.C.block<6, 6>(6 * j, 6 * int(m)) * pc.restWrench[m];
         Sd += pd.C.block<6, 6>(6 * j, 6 * int(m)) * pc.dampingWrench[m];
