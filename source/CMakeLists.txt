@@ -93,6 +93,7 @@ add_library(flexbeam_simbody
     flexbeam/simbody/ChildBeams.cpp
     flexbeam/simbody/Statics.cpp
     flexbeam/simbody/RangeIndicator.cpp
+    flexbeam/simbody/LoadPlaneIndicator.cpp
     flexbeam/simbody/Beam.cpp
     flexbeam/simbody/BeamLoads.cpp
     flexbeam/simbody/BeamMeasure.cpp

@@ -46,6 +46,10 @@ flexbeam_test(test_section_table)
 flexbeam_test(test_sweep)
 flexbeam_test(test_modal_analysis)
 flexbeam_test(test_extremes)
+flexbeam_test(test_stages)
+# Every ```cpp block of the README, compiled and run (tests/docs/check_snippets.py
+# ties each block to its region of this file).
+flexbeam_test(test_readme_snippets)
 flexbeam_test(test_allocations) # replaces malloc to count: its own executable
 # The two-link arm as a rigid-finite-element chain (validation/RigidFiniteElements.h).
 target_include_directories(test_modal_analysis PRIVATE ${CMAKE_SOURCE_DIR}/validation)
@@ -62,6 +66,23 @@ add_test(NAME Sweep.SlurmJobArrayOnALocalClusterMergesToTheUnshardedRun
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/check_slurm.sh $<TARGET_FILE:sweep_demo>)
 set_tests_properties(Sweep.SlurmJobArrayOnALocalClusterMergesToTheUnshardedRun PROPERTIES
                      SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
+
+# The README's first program and its CMakeLists, built against the installed
+# package as a new user builds them, print what the README says they print.
+add_test(NAME Docs.FirstProgramBuildsAgainstTheInstalledPackageAndPrintsWhatTheReadmeSays
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/snippets/check_first_program.sh
+                 ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/snippets/first_program
+                 ${CMAKE_SOURCE_DIR}/README.md ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_snippets.py)
+set_tests_properties(Docs.FirstProgramBuildsAgainstTheInstalledPackageAndPrintsWhatTheReadmeSays
+                     PROPERTIES TIMEOUT 600)
+# Every ```cpp and ```cmake block of the README equals its tested program's
+# region, and the check can fail.
+add_test(NAME Docs.EveryReadmeCodeBlockIsATestedProgram
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_snippets.py
+                 ${CMAKE_SOURCE_DIR}/README.md ${CMAKE_SOURCE_DIR})
+add_test(NAME Docs.SnippetCheckCatchesADriftedBlock
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_snippets_selftest.sh
+                 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_snippets.py ${CMAKE_SOURCE_DIR})
 
 # The exported CMake package works for a downstream Release build.
 add_test(NAME InstalledPackage.ConsumerBuildsAndRunsInRelease

@@ -22,7 +22,9 @@ struct TipLoadedEquilibrium {
     BeamSubsystem::StaticSolution solution;
 };
 
-inline TipLoadedEquilibrium solveTipLoadedCantilever(double load, int pieces, int elements) {
+inline TipLoadedEquilibrium solveTipLoadedCantilever(
+    double load, int pieces, int elements,
+    double rangeLimit = std::numeric_limits<double>::infinity()) {
     using SimTK::MobilizedBody;
     using SimTK::Transform;
     using SimTK::Vec3;
@@ -41,7 +43,7 @@ inline TipLoadedEquilibrium solveTipLoadedCantilever(double load, int pieces, in
     o.length = 1;
     o.numElements = elements;
     o.floatingFrames = pieces;
-    o.rangeLimit = std::numeric_limits<double>::infinity(); // beyond it on purpose: no warning
+    o.rangeLimit = rangeLimit; // default: beyond it on purpose, no warning
     o.divergenceLimit = 10; // the unsplit beam deflects as the linear one
     Beam beam(beams, base, Transform(), section, o);
     MobilizedBody::Free tip(

@@ -595,8 +595,11 @@ TEST(RangeIndicator, WarnsOnceBeyondTheLimitAndTheSuggestedFramesBringItBack) {
     const auto [large, kLarge] = solved(3.0, 1, w);
     EXPECT_NEAR(large, 0.5, 1e-3);
     std::printf("warning: %s", w.c_str());
-    EXPECT_NE(w.find("beam 0 left the second-order field's accurate range at t = 0 s"),
+    // A static solution: said as such, without a time.
+    EXPECT_NE(w.find("the static solution of beam 0 is outside the second-order field's "
+                     "accurate range"),
               std::string::npos) << w;
+    EXPECT_EQ(w.find("at t = "), std::string::npos) << w;
     EXPECT_NE(w.find("floatingFrames = " + std::to_string(kLarge) + " (now 1)"), std::string::npos)
         << w;
     EXPECT_EQ(w.find("warning", w.find("warning") + 1), std::string::npos) << "warned twice: " << w;
@@ -676,6 +679,63 @@ TEST(RangeIndicator, TrialStatesOfRejectedStepsAreNotWarned) {
     EXPECT_EQ(cw.find("warning", cw.find("warning") + 1), std::string::npos) << cw;
 }
 
+// A static solution carries its range verdict: the unsplit cantilever under
+// PL^2/EI = 10 converges, stable, to a "solution" far outside the
+// second-order field's range (its tip beyond the beam's length); the
+// verdict says so, the warning speaks of a static solution (no time, no
+// "blowing up") and suggests one piece per element, and that split
+// solution is in range and within the mesh's error of the elastica.
+TEST(RangeIndicator, AStaticSolutionCarriesItsVerdict) {
+    const double load = 10, limit = 0.15;
+    const int n = 8;
+    testing::internal::CaptureStderr();
+    const test::TipLoadedEquilibrium unsplit = test::solveTipLoadedCantilever(load, 1, n, limit);
+    const std::string w = testing::internal::GetCapturedStderr();
+    std::printf("PL^2/EI = 10 unsplit: tip v/L = %.3f, %s", unsplit.deflection, w.c_str());
+    const BeamSubsystem::StaticSolution& sol = unsplit.solution;
+    EXPECT_TRUE(sol.converged);
+    EXPECT_FALSE(sol.inRange);
+    ASSERT_EQ(sol.ranges.size(), 1u);
+    const BeamSubsystem::StaticSolution::RangeVerdict& v = sol.ranges[0];
+    EXPECT_EQ(v.beam, 0);
+    EXPECT_FALSE(v.inRange);
+    EXPECT_GT(v.localRotation, limit);
+    EXPECT_EQ(v.rangeLimit, limit);
+    EXPECT_EQ(v.floatingFrames, 1);
+    EXPECT_TRUE(v.farOutside);
+    EXPECT_EQ(v.suggestedFloatingFrames, n); // one piece per element: the first try
+    EXPECT_NE(w.find("the static solution of beam 0 is outside"), std::string::npos) << w;
+    EXPECT_NE(w.find("floatingFrames = 8 (now 1, one element per piece)"), std::string::npos) << w;
+    EXPECT_NE(w.find("StaticSolution::inRange is false"), std::string::npos) << w;
+    EXPECT_EQ(w.find("at t = "), std::string::npos) << w;
+    EXPECT_EQ(w.find("blowing up"), std::string::npos) << w;
+    EXPECT_EQ(w.find("not even one"), std::string::npos) << w;
+
+    const test::TipLoadedEquilibrium split =
+        test::solveTipLoadedCantilever(load, v.suggestedFloatingFrames, n, limit);
+    const reference::ElasticaTip exact = reference::elasticaTip(load);
+    const double error = std::abs(split.deflection - exact.deflection) / exact.deflection;
+    std::printf("split into %d: v/L = %.5f (elastica %.5f, %.2f %%), local rotation %.3f rad\n",
+                v.suggestedFloatingFrames, split.deflection, exact.deflection, 100 * error,
+                split.solution.ranges[0].localRotation);
+    EXPECT_TRUE(split.solution.converged);
+    EXPECT_LT(error, 0.01);
+    // Still beyond the limit at one piece per element (the root element turns
+    // by about PL/EI * L/8): the verdict says so, and the only way further is
+    // a finer mesh, which the warning then says.
+    const BeamSubsystem::StaticSolution::RangeVerdict& vs = split.solution.ranges[0];
+    EXPECT_EQ(split.solution.inRange, vs.localRotation <= limit);
+    if (!vs.inRange) {
+        testing::internal::CaptureStderr();
+        test::solveTipLoadedCantilever(load, n, n, limit);
+        const std::string ws = testing::internal::GetCapturedStderr();
+        EXPECT_TRUE(vs.farOutside);
+        EXPECT_EQ(vs.suggestedFloatingFrames, n);
+        EXPECT_NE(ws.find("refine the mesh"), std::string::npos) << ws;
+        EXPECT_EQ(ws.find("split it into"), std::string::npos) << ws;
+    }
+}
+
 // Bad options of this file's features, one test per rule.
 TEST(RangeIndicator, BadOptionsNameTheParameter) {
     BeamOptions o;
@@ -694,4 +754,68 @@ TEST(RangeIndicator, BadOptionsNameTheParameter) {
     EXPECT_NE(e.find("BeamOptions.inertia"), std::string::npos) << e;
     EXPECT_NE(e.find("be InertiaModel::Automatic, SecondOrder or ExactField"), std::string::npos)
         << e;
+}
+
+// The out-of-plane load indicator: a planar beam is rigid out of its plane,
+// so gravity normal to it gives no droop at all. Warned once, in the static
+// solution's words or with the time of a run, when the normal specific force
+// exceeds BeamOptions::outOfPlaneLoadShare (1 %) of the in-plane one; not
+// warned for gravity in the plane, for a tilt of 0.5 % (below the share),
+// for a beam that bends out of its plane (which then droops by the closed
+// form), or with the share set to infinity.
+TEST(LoadPlaneIndicator, LoadsNormalToAPlanarBeamAreWarnedOnce) {
+    auto warnings = [](const SimTK::Vec3& g, bool outOfPlane, double share, bool run,
+                       double* droop = nullptr) {
+        BeamOptions o = unitOptions(8);
+        o.outOfPlaneBending = outOfPlane;
+        o.outOfPlaneLoadShare = share;
+        BeamSection s = unitSection();
+        s.bendingStiffness = s.outOfPlaneBendingStiffness = 100;
+        Cantilever c(s, o, &g);
+        SimTK::State st = c.system.realizeTopology();
+        testing::internal::CaptureStderr();
+        if (run) {
+            SimTK::RungeKuttaMersonIntegrator integ(c.system);
+            SimTK::TimeStepper ts(c.system, integ);
+            ts.initialize(st);
+            ts.stepTo(0.05);
+            ts.stepTo(0.1);
+        } else {
+            c.beams.solveStaticEquilibrium(st);
+            c.system.realize(st, SimTK::Stage::Report);
+            if (droop)
+                *droop = c.beam->getTipOutOfPlaneDeflection(st);
+        }
+        return testing::internal::GetCapturedStderr();
+    };
+    const double inf = std::numeric_limits<double>::infinity();
+    // Gravity along z_F, none in the plane: the rotor with its axis vertical.
+    std::string w = warnings({0, 0, -9.81}, false, 0.01, false);
+    std::printf("%s", w.c_str());
+    EXPECT_NE(w.find("beam 0 is planar (BeamOptions::outOfPlaneBending off) and rigid out of "
+                     "its x-y plane, but at the static solution it carries a load normal to "
+                     "that plane"),
+              std::string::npos) << w;
+    EXPECT_NE(w.find("9.81 m/s^2 normal to the plane, with none in it"), std::string::npos) << w;
+    EXPECT_EQ(w.find("warning", w.find("warning") + 1), std::string::npos) << "twice: " << w;
+    // A run: warned once, with its time.
+    w = warnings({0, -9.81, 0.2}, false, 0.01, true);
+    EXPECT_NE(w.find("at t = 0 s it carries a load normal to that plane"), std::string::npos) << w;
+    EXPECT_NE(w.find(" 2.038"), std::string::npos) << w; // 0.2 / 9.81: 2.04 %
+    EXPECT_NE(w.find("% of the in-plane one"), std::string::npos) << w;
+    EXPECT_EQ(w.find("warning", w.find("warning") + 1), std::string::npos) << "twice: " << w;
+    // Not warned: in the plane, below the share, silenced, or modelled.
+    EXPECT_EQ(warnings({0, -9.81, 0}, false, 0.01, true), "");
+    EXPECT_EQ(warnings({0, -9.81, 0.049}, false, 0.01, true), ""); // 0.5 %
+    EXPECT_EQ(warnings({0, 0, -9.81}, false, inf, false), "");
+    double droop = 0;
+    EXPECT_EQ(warnings({0, 0, -9.81}, true, 0.01, false, &droop), "");
+    const double exact = reference::uniformLoadDeflection(9.81, 1.0, 100);
+    EXPECT_NEAR(-droop, exact, 1e-3 * exact); // modelled: it droops
+    // Bad option.
+    BeamOptions o = unitOptions(4);
+    o.outOfPlaneLoadShare = 0;
+    const std::string e = errorOf([&] { validateBeamOptions(o); });
+    EXPECT_NE(e.find("BeamOptions.outOfPlaneLoadShare"), std::string::npos) << e;
+    EXPECT_NE(e.find("be positive"), std::string::npos) << e;
 }

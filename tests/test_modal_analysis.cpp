@@ -797,3 +797,81 @@ TEST(ModalAnalysisInput, BadInputIsRefusedWithTheRule) {
               }).find("different sizes"),
               std::string::npos);
 }
+
+// What a newcomer meets (README, "Modal analysis"): a free hub spinning
+// against drag is not an operating point, and the message says what to do
+// with a moving state (a Motion, solveSteadyState(), not a static solve that
+// zeroes the velocities) and what a state scale is; held by Motion::Steady
+// and in its steady shape, the same model is analyzed. A rigid-body mode's
+// damping ratio is 0 (its lambda is round-off); a modal beam without a
+// number of modes names both ways to give one.
+TEST(ModalAnalysisInput, MessagesSayWhatToDo) {
+    const BeamSection s = test::example2Section();
+    BeamOptions o;
+    o.length = 1.8;
+    o.numElements = 4;
+    o.linearDrag = 0.3;
+    {
+        // A free hub spinning against drag.
+        SimTK::MultibodySystem system;
+        SimTK::SimbodyMatterSubsystem matter(system);
+        BeamSubsystem beams(system);
+        SimTK::MobilizedBody::Pin hub(matter.Ground(), SimTK::Transform(),
+                                      SimTK::Body::Rigid(SimTK::MassProperties(
+                                          5, SimTK::Vec3(0), SimTK::Inertia(1.16))),
+                                      SimTK::Transform());
+        Beam b(beams, hub, SimTK::Transform(SimTK::Vec3(0.121, 0, 0)), s, o);
+        SimTK::State st = system.realizeTopology();
+        hub.setRate(st, 3.473);
+        const std::string e = errorOf([&] { analyzeModes(system, st); });
+        EXPECT_NE(e.find("not an equilibrium"), std::string::npos) << e;
+        EXPECT_NE(e.find("the model moves"), std::string::npos) << e;
+        EXPECT_NE(e.find("Motion::Steady"), std::string::npos) << e;
+        EXPECT_NE(e.find("solveSteadyState()"), std::string::npos) << e;
+        EXPECT_EQ(e.find("solve the static equilibrium first"), std::string::npos) << e;
+    }
+    {
+        // At rest and bent: a static solve is the advice, and a state scale is said.
+        WeldedBeam w(s, o);
+        SimTK::State bent = w.system.realizeTopology();
+        w.beam->setQ(bent, toSimTK(w.beam->getModel().staticTipLoadShape(1e-3)));
+        const std::string e = errorOf([&] { analyzeModes(w.system, bent); });
+        EXPECT_NE(e.find("solveStaticEquilibrium()"), std::string::npos) << e;
+        EXPECT_NE(e.find("a state scale is a coordinate's typical size"), std::string::npos) << e;
+    }
+    {
+        // The same free hub held by a Motion, in its steady shape: analyzed.
+        SpinningBeam sb(s, o, 3.473, 0.121);
+        SimTK::State st = sb.state();
+        sb.beams.solveSteadyState(st);
+        const ModalAnalysis a = analyzeModes(sb.system, st);
+        EXPECT_TRUE(a.isStable());
+        EXPECT_EQ(a.modes().size(), 4u);
+    }
+    {
+        // A rigid-body mode at rest: damping ratio 0.
+        SimTK::MultibodySystem system;
+        SimTK::SimbodyMatterSubsystem matter(system);
+        BeamSubsystem beams(system);
+        SimTK::MobilizedBody::Pin hub(matter.Ground(), SimTK::Transform(),
+                                      SimTK::Body::Rigid(SimTK::MassProperties(
+                                          5, SimTK::Vec3(0), SimTK::Inertia(1.16))),
+                                      SimTK::Transform());
+        BeamOptions undamped = o;
+        undamped.linearDrag = 0;
+        Beam b(beams, hub, SimTK::Transform(), s, undamped);
+        const SimTK::State st = system.realizeTopology();
+        const ModalAnalysis a = analyzeModes(system, st);
+        ASSERT_FALSE(a.modes().empty());
+        ASSERT_TRUE(a.modes()[0].isRigidBody);
+        EXPECT_EQ(a.modes()[0].dampingRatio, 0.0);
+        EXPECT_FALSE(a.modes()[1].isRigidBody);
+    }
+    {
+        BeamOptions m = o;
+        m.modal.enabled = true;
+        const std::string e = errorOf([&] { validateBeamOptions(m); });
+        EXPECT_NE(e.find("modal.numModes"), std::string::npos) << e;
+        EXPECT_NE(e.find("modal.cutoffFrequency"), std::string::npos) << e;
+    }
+}

@@ -337,9 +337,9 @@ namespace {
 // field changes the size and stops the build here until describe() writes it.
 // (Sizes on Debian amd64, the platform the validation runs on.)
 static_assert(sizeof(BeamSection) == 88, "describe(): BeamSection changed");
-static_assert(sizeof(BeamOptions) == 264, "describe(): BeamOptions changed");
+static_assert(sizeof(BeamOptions) == 272, "describe(): BeamOptions changed");
 static_assert(sizeof(TorquePiece) == 32, "describe(): TorquePiece changed");
-static_assert(sizeof(HubBeamRun) == 536, "describe(): HubBeamRun changed");
+static_assert(sizeof(HubBeamRun) == 544, "describe(): HubBeamRun changed");
 
 void put(std::ostream& os, const BeamSection& c) {
     os << "section " << c.massPerLength << " " << c.axialStiffness << " " << c.bendingStiffness
@@ -364,7 +364,7 @@ void put(std::ostream& os, const BeamOptions& o) {
        << o.divergenceLimit << " modal " << o.modal.enabled << " " << o.modal.numModes << " "
        << o.modal.cutoffFrequency << " " << o.modal.spinRate << " " << o.modal.spinRadius
        << " frames " << o.floatingFrames << " inertia " << int(o.inertia) << " range "
-       << o.rangeLimit;
+       << o.rangeLimit << " plane " << o.outOfPlaneLoadShare;
 }
 } // namespace
 

@@ -558,16 +558,39 @@ LinearModel linearize(const SimTK::MultibodySystem& system, const State& state,
                                      ? std::numeric_limits<double>::infinity()
                                      : y.cwiseAbs().maxCoeff() * options.relativeStep;
         }
-        if (rep.residualOffset > options.operatingPointTolerance && why.tellp() == 0)
+        if (rep.residualOffset > options.operatingPointTolerance && why.tellp() == 0) {
+            // What to do depends on whether the model moves: a static solve
+            // sets every velocity to zero, which is not what a spinning
+            // model wants.
+            bool moving = false;
+            for (int i = 0; i < op.getNU(); ++i)
+                moving = moving || op.getU()[i] != 0;
+            if (beams)
+                for (int b = 0; b < beams->getNumBeams() && !moving; ++b) {
+                    const SimTK::Vector qd = beams->getBeam(b).getQDot(op);
+                    for (int i = 0; i < qd.size(); ++i)
+                        moving = moving || qd[i] != 0;
+                }
             why << "the state is not an equilibrium: " << rep.worstCoordinate
                 << " accelerates at " << rep.worstAcceleration << " (its units per s^2), "
                 << (std::isinf(rep.residualOffset)
                         ? std::string("along a direction nothing holds (no equilibrium "
                                       "nearby)")
                         : "an offset of " + std::to_string(rep.residualOffset) +
-                              " state scales from the equilibrium")
+                              " state scales from the equilibrium (a state scale is a "
+                              "coordinate's typical size: BeamOptions::deflectionScale for "
+                              "a beam coordinate, LinearizationOptions::rigidStep / "
+                              "relativeStep for a rigid one)")
                 << ", above the tolerance " << options.operatingPointTolerance
-                << " (solve the static equilibrium first, or hold the coordinate)";
+                << (moving ? " (the model moves: hold a spinning hub's rate with a Motion, "
+                             "e.g. Motion::Steady, since drag or a torque slows or speeds a "
+                             "free hub, and put the beams in their steady shape at that "
+                             "spin with BeamSubsystem::solveSteadyState(); or hold the "
+                             "coordinate)"
+                           : " (solve the static equilibrium first, "
+                             "BeamSubsystem::solveStaticEquilibrium(), or hold the "
+                             "coordinate)");
+        }
     }
     {
         // Moving coordinates must be cyclic: nothing may depend on them.

@@ -200,8 +200,12 @@ ModalAnalysis analyzeModes(const SimTK::MultibodySystem& system, const State& st
         m.frequencyHz = m.naturalFrequency / (2 * M_PI);
         m.isReal = lambda.imag() == 0;
         m.dampedFrequency = std::abs(lambda.imag());
-        m.dampingRatio = m.naturalFrequency > 0 ? -lambda.real() / m.naturalFrequency : 0.0;
         m.isRigidBody = m.naturalFrequency < options.rigidBodyTolerance;
+        // A rigid-body mode's lambda is zero up to round-off: its ratio
+        // -Re/|lambda| would be that round-off's (+-1), not a damping.
+        m.dampingRatio = m.isRigidBody || !(m.naturalFrequency > 0)
+                             ? 0.0
+                             : -lambda.real() / m.naturalFrequency;
         m.isStable = m.isRigidBody || lambda.real() <= out.stabilityTolerance_;
         // Normalize: the largest position component, in typical sizes, is 1
         // and real.

@@ -35,7 +35,9 @@ struct Mode {
     double frequencyHz = 0;           ///< |lambda| / 2 pi, Hz
     double dampedFrequency = 0;       ///< |Im lambda|, rad/s (0 for a real eigenvalue)
     /** -Re lambda / |lambda|: 0 undamped, 1 critically damped; +1 for a
-    decaying real eigenvalue, -1 for a growing one. */
+    decaying real eigenvalue, -1 for a growing one; 0 for a rigid-body mode
+    (isRigidBody: its lambda is zero up to round-off, and the ratio of that
+    round-off would say nothing). */
     double dampingRatio = 0;
     /** |lambda| below ModalAnalysisOptions::rigidBodyTolerance: a rigid-body
     (zero) mode, e.g. the angle of a free hub or the six of a free-floating

@@ -192,12 +192,20 @@ void validateBeamOptions(const BeamOptions& o) {
     if (!(o.rangeLimit > 0)) // NaN fails too; infinity switches the warning off
         detail::rejectInput("BeamOptions.rangeLimit", o.rangeLimit, "rad",
                             "be positive (infinity: no warning)");
+    if (!(o.outOfPlaneLoadShare > 0)) // NaN fails too; infinity switches the warning off
+        detail::rejectInput("BeamOptions.outOfPlaneLoadShare", o.outOfPlaneLoadShare, "",
+                            "be positive (a share of the in-plane load; infinity: no warning)");
     const ModalOptions& m = o.modal;
     if (m.enabled) {
         const int ne =
             o.elementLengths.empty() ? o.numElements : int(o.elementLengths.size());
         const int ndof = ne * dofsPerNodeOf(o);
         if (std::isnan(m.cutoffFrequency)) {
+            if (m.numModes == 0)
+                rejectInput("BeamOptions.modal.numModes (k)", m.numModes, "",
+                            "lie in [1, " + std::to_string(ndof) +
+                                "] when modal.enabled: set modal.numModes = k (the k lowest "
+                                "modes) or modal.cutoffFrequency (every mode below it, rad/s)");
             if (m.numModes < 1 || m.numModes > ndof)
                 rejectInput("BeamOptions.modal.numModes (k)", m.numModes, "",
                             "lie in [1, " + std::to_string(ndof) +

@@ -220,6 +220,15 @@ struct BeamOptions {
     time and the number of floating frames that would bring it back
     (Beam::getLocalRotation(), README "Limits"). */
     double rangeLimit = 0.15;
+    /** The out-of-plane load indicator of a planar beam (outOfPlaneBending
+    off), which is rigid out of its x-y plane: when the specific force on it
+    (gravity and the inertial load of F's rigid motion, at the root or the
+    tip) normal to that plane exceeds this share of the in-plane one,
+    flexbeam warns once per beam that the beam does not bend under it (a
+    rotor blade with gravity along the rotor's axis; an arm moving in a
+    horizontal plane). > 0; default 0.01 (1 %); infinity: no warning.
+    Ignored by a beam that bends out of its plane. README "Limits". */
+    double outOfPlaneLoadShare = 0.01;
     /** Optional modal reduction (default off: all FE DOFs). With
     floatingFrames > 1 it applies to each piece: numModes modes per piece (or
     every mode of a piece below cutoffFrequency), of the piece clamped in its

@@ -128,6 +128,7 @@ double Beam::getCarriedBodyStation(int k) const {
 }
 
 Beam::AttachmentError Beam::calcAttachmentError(const State& s, int k) const {
+    guts_->requireStage(s, SimTK::Stage::Velocity, "Beam::calcAttachmentError");
     const auto [p, j] = carriedPiece(*guts_, pieces(), k);
     if (p < 0)
         throw std::invalid_argument("flexbeam::Beam::calcAttachmentError: carried body " +
@@ -151,6 +152,7 @@ void Beam::checkArcLength(const char* caller, double x) const {
 }
 
 SimTK::Transform Beam::findSectionTransformInGround(const State& s, double x) const {
+    guts_->requireStage(s, SimTK::Stage::Position, "Beam::findSectionTransformInGround");
     checkArcLength("findSectionTransformInGround", x);
     const auto [p, xl] = locate(x);
     const BeamModel& m = *guts_->beam(p).model;
@@ -228,12 +230,15 @@ Eigen::VectorXd concatenated(const std::vector<int>& pieces, F f) {
 } // namespace
 
 Vector Beam::getQ(const State& s) const {
+    guts_->requireStage(s, SimTK::Stage::Model, "Beam::getQ");
     return toSimTK(concatenated(pieces(), [&](int p) { return guts_->q(s, p); }));
 }
 Vector Beam::getQDot(const State& s) const {
+    guts_->requireStage(s, SimTK::Stage::Model, "Beam::getQDot");
     return toSimTK(concatenated(pieces(), [&](int p) { return guts_->qd(s, p); }));
 }
 Vector Beam::getQDotDot(const State& s) const {
+    guts_->requireStage(s, SimTK::Stage::Acceleration, "Beam::getQDotDot");
     const SimTK::Vector& zdot = guts_->getZDot(s);
     return toSimTK(concatenated(pieces(), [&](int p) {
         const int n = guts_->beam(p).model->numCoordinates(), z0 = guts_->zOffset(p);
@@ -266,12 +271,14 @@ void Beam::setQ(State& s, const Vector& q) const { setCoordinates(s, q, false); 
 void Beam::setQDot(State& s, const Vector& qd) const { setCoordinates(s, qd, true); }
 
 Vector Beam::getFEDeformation(const State& s) const {
+    guts_->requireStage(s, SimTK::Stage::Model, "Beam::getFEDeformation");
     return toSimTK(concatenated(pieces(), [&](int p) {
         return guts_->beam(p).model->toFE(guts_->q(s, p));
     }));
 }
 
 Transform Beam::findTipSectionInRootFrame(const State& s) const {
+    guts_->requireStage(s, SimTK::Stage::Position, "Beam::findTipSectionInRootFrame");
     const Transform X_GS = findSectionTransformInGround(s, getLength());
     return ~guts_->X_GF(s, index_) * X_GS;
 }
@@ -286,47 +293,56 @@ Vec3 tipAngles(const Transform& X_FS) {
 } // namespace
 
 double Beam::getTipDeflection(const State& s) const {
+    guts_->requireStage(s, SimTK::Stage::Position, "Beam::getTipDeflection");
     if (getNumPieces() > 1)
         return findTipSectionInRootFrame(s).p()[1];
     return getModel().lateralDisplacement(getModel().toFE(guts_->q(s, index_)), getModel().length())[0];
 }
 double Beam::getTipOutOfPlaneDeflection(const State& s) const {
+    guts_->requireStage(s, SimTK::Stage::Position, "Beam::getTipOutOfPlaneDeflection");
     if (getNumPieces() > 1)
         return findTipSectionInRootFrame(s).p()[2];
     return getModel().lateralDisplacement(getModel().toFE(guts_->q(s, index_)), getModel().length())[1];
 }
 double Beam::getTipDeflectionRate(const State& s) const {
+    guts_->requireStage(s, SimTK::Stage::Velocity, "Beam::getTipDeflectionRate");
     if (getNumPieces() > 1)
         return calcSectionMotion(s, getLength()).velocity[1];
     return getModel().lateralDisplacement(getModel().toFE(guts_->qd(s, index_)), getModel().length())[0];
 }
 double Beam::getTipOutOfPlaneDeflectionRate(const State& s) const {
+    guts_->requireStage(s, SimTK::Stage::Velocity, "Beam::getTipOutOfPlaneDeflectionRate");
     if (getNumPieces() > 1)
         return calcSectionMotion(s, getLength()).velocity[2];
     return getModel().lateralDisplacement(getModel().toFE(guts_->qd(s, index_)), getModel().length())[1];
 }
 double Beam::getTipOutOfPlaneSlope(const State& s) const {
+    guts_->requireStage(s, SimTK::Stage::Position, "Beam::getTipOutOfPlaneSlope");
     if (getNumPieces() > 1)
         return tipAngles(findTipSectionInRootFrame(s))[1];
     return getModel().outOfPlaneSlope(getModel().toFE(guts_->q(s, index_)), getModel().length());
 }
 double Beam::getTipTwist(const State& s) const {
+    guts_->requireStage(s, SimTK::Stage::Position, "Beam::getTipTwist");
     if (getNumPieces() > 1)
         return tipAngles(findTipSectionInRootFrame(s))[2];
     return getModel().twist(getModel().toFE(guts_->q(s, index_)), getModel().length());
 }
 double Beam::getTipAxialDisplacement(const State& s) const {
+    guts_->requireStage(s, SimTK::Stage::Position, "Beam::getTipAxialDisplacement");
     if (getNumPieces() > 1)
         return findTipSectionInRootFrame(s).p()[0] - getLength();
     return getModel().displacement(getModel().toFE(guts_->q(s, index_)), getModel().length())[0];
 }
 double Beam::getTipSlope(const State& s) const {
+    guts_->requireStage(s, SimTK::Stage::Position, "Beam::getTipSlope");
     if (getNumPieces() > 1)
         return tipAngles(findTipSectionInRootFrame(s))[0];
     return getModel().slope(getModel().toFE(guts_->q(s, index_)), getModel().length());
 }
 
 Vec3 Beam::getDisplacement(const State& s, double x) const {
+    guts_->requireStage(s, SimTK::Stage::Position, "Beam::getDisplacement");
     checkArcLength("getDisplacement", x);
     if (getNumPieces() > 1)
         return ~guts_->X_GF(s, index_) * findPointLocationInGround(s, x) - Vec3(x, 0, 0);
@@ -334,6 +350,7 @@ Vec3 Beam::getDisplacement(const State& s, double x) const {
 }
 
 SectionMotion Beam::calcSectionMotion(const State& s, double x) const {
+    guts_->requireStage(s, SimTK::Stage::Velocity, "Beam::calcSectionMotion");
     checkArcLength("calcSectionMotion", x);
     const auto [p, xl] = locate(x);
     const BeamModel& m = *guts_->beam(p).model;
@@ -360,6 +377,7 @@ SectionMotion Beam::calcSectionMotion(const State& s, double x) const {
 }
 
 Vec3 Beam::findPointLocationInGround(const State& s, double x) const {
+    guts_->requireStage(s, SimTK::Stage::Position, "Beam::findPointLocationInGround");
     checkArcLength("findPointLocationInGround", x);
     const auto [p, xl] = locate(x);
     const BeamModel& m = *guts_->beam(p).model;
@@ -368,10 +386,12 @@ Vec3 Beam::findPointLocationInGround(const State& s, double x) const {
 }
 
 FrameMotion Beam::calcRootFrameMotion(const State& s) const {
+    guts_->requireStage(s, SimTK::Stage::Velocity, "Beam::calcRootFrameMotion");
     return guts_->frameMotion(s, index_);
 }
 
 double Beam::calcKineticEnergy(const State& s) const {
+    guts_->requireStage(s, SimTK::Stage::Velocity, "Beam::calcKineticEnergy");
     double e = 0;
     for (int p : pieces())
         e += guts_->beam(p).model->kineticEnergy(guts_->q(s, p), guts_->qd(s, p),
@@ -379,18 +399,21 @@ double Beam::calcKineticEnergy(const State& s) const {
     return e;
 }
 double Beam::calcStrainEnergy(const State& s) const {
+    guts_->requireStage(s, SimTK::Stage::Model, "Beam::calcStrainEnergy");
     double e = 0;
     for (int p : pieces())
         e += guts_->beam(p).model->strainEnergy(guts_->q(s, p));
     return e;
 }
 double Beam::calcGravityPotentialEnergy(const State& s) const {
+    guts_->requireStage(s, SimTK::Stage::Position, "Beam::calcGravityPotentialEnergy");
     double e = 0;
     for (int p : pieces())
         e += guts_->gravityPotential(s, p);
     return e;
 }
 double Beam::calcDissipatedPower(const State& s) const {
+    guts_->requireStage(s, SimTK::Stage::Velocity, "Beam::calcDissipatedPower");
     double w = 0;
     for (int p : pieces())
         w += guts_->beam(p)
@@ -399,6 +422,7 @@ double Beam::calcDissipatedPower(const State& s) const {
     return w;
 }
 SpatialVec Beam::calcMomentumAboutGroundOrigin(const State& s) const {
+    guts_->requireStage(s, SimTK::Stage::Velocity, "Beam::calcMomentumAboutGroundOrigin");
     SpatialVec h(Vec3(0), Vec3(0));
     for (int p : pieces())
         h += guts_->momentumInGround(s, p);

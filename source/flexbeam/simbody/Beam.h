@@ -85,9 +85,12 @@ public:
     BeamOptions::floatingFrames does, the shape's nodal slopes relative to
     the first frame. An estimate from this shape (the split beam's shape
     differs from the unsplit one's at large rotation): check
-    getLocalRotation() again after splitting. numElements + 1 if not even
-    one piece per element is enough (refine the mesh, or the shape is
-    beyond any split: an integration blowing up). */
+    getLocalRotation() again after splitting. If not even one piece per
+    element is enough, numElements: such a shape is so far outside the
+    range (an unsplit beam under a load it cannot carry in the second-order
+    field) that its slopes say little about the true shape's, and one piece
+    per element is the first try; the warning and
+    BeamSubsystem::StaticSolution::RangeVerdict say so. */
     int getSuggestedFloatingFrames(const SimTK::State& state) const;
     /** Number of pieces (1 unless split into floating frames). */
     int getNumPieces() const;

@@ -104,6 +104,7 @@ const Vec3& BeamSubsystem::getGravity() const {
     return getGuts().gravity();
 }
 Vec3 BeamSubsystem::getGravity(const State& state) const {
+    getGuts().requireStage(state, SimTK::Stage::Instance, "BeamSubsystem::getGravity");
     return getGuts().gravityIn(state);
 }
 void BeamSubsystem::setShowDeformedShape(bool show) {
@@ -211,11 +212,13 @@ bool BeamSubsystem::isCarried(SimTK::MobilizedBodyIndex body) const {
     return false;
 }
 int BeamSubsystem::getNumForwardDynamicsCalls(const State& state) const {
+    getGuts().requireStage(state, SimTK::Stage::Model, "BeamSubsystem::getNumForwardDynamicsCalls");
     return getGuts().forwardDynamicsCalls(state);
 }
 
 Real BeamSubsystem::calcKineticEnergy(const State& s) const {
     const Guts& g = getGuts();
+    g.requireStage(s, SimTK::Stage::Velocity, "BeamSubsystem::calcKineticEnergy");
     Real ke = 0;
     for (int b = 0; b < g.numBeams(); ++b)
         ke += g.beam(b).model->kineticEnergy(g.q(s, b), g.qd(s, b), g.frameMotion(s, b));
@@ -225,11 +228,13 @@ Real BeamSubsystem::calcKineticEnergy(const State& s) const {
 }
 
 Real BeamSubsystem::calcPotentialEnergy(const State& s) const {
+    getGuts().requireStage(s, SimTK::Stage::Position, "BeamSubsystem::calcPotentialEnergy");
     return getGuts().calcPotentialEnergy(s);
 }
 
 Real BeamSubsystem::calcDissipatedPower(const State& s) const {
     const Guts& g = getGuts();
+    g.requireStage(s, SimTK::Stage::Velocity, "BeamSubsystem::calcDissipatedPower");
     Real p = 0;
     for (int b = 0; b < g.numBeams(); ++b)
         p += g.beam(b)
@@ -240,6 +245,7 @@ Real BeamSubsystem::calcDissipatedPower(const State& s) const {
 
 SpatialVec BeamSubsystem::calcMomentumAboutGroundOrigin(const State& s) const {
     const Guts& g = getGuts();
+    g.requireStage(s, SimTK::Stage::Velocity, "BeamSubsystem::calcMomentumAboutGroundOrigin");
     SpatialVec m(Vec3(0), Vec3(0));
     for (int b = 0; b < g.numBeams(); ++b)
         m += g.momentumInGround(s, b);

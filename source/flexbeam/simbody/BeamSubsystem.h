@@ -128,6 +128,31 @@ public:
         the softest static mode; negative: the equilibrium is unstable. */
         double smallestStiffnessEigenvalue = 0;
         bool stable = false;      ///< smallestStiffnessEigenvalue > 0
+        /** The range verdict of one beam at the solution (README,
+        "Limits"): does the second-order field describe this shape? */
+        struct RangeVerdict {
+            int beam = 0;             ///< Beam::getIndex() of the beam as made (a split one's first piece)
+            double localRotation = 0; ///< Beam::getLocalRotation() at the solution, rad
+            double rangeLimit = 0;    ///< its BeamOptions::rangeLimit, rad
+            int floatingFrames = 1;   ///< its pieces now
+            /** Beam::getSuggestedFloatingFrames() at the solution: the fewest
+            pieces that would bring this shape within rangeLimit (an
+            estimate: solve again split and check again). */
+            int suggestedFloatingFrames = 1;
+            /** The shape is so far outside the range that not even one piece
+            per element brings it within: suggestedFloatingFrames (one piece
+            per element) is only a first try. */
+            bool farOutside = false;
+            bool inRange = true;      ///< localRotation <= rangeLimit
+        };
+        /** One verdict per beam as the user made it (BeamSubsystem::getBeams()
+        order). A beam out of range is also warned about once on std::cerr. */
+        std::vector<RangeVerdict> ranges;
+        /** Every beam's verdict is inRange: the solution is within the
+        accuracy the second-order field is meant for. A converged solution
+        that is not in range is the model's equilibrium, not the beam's:
+        split the beam (BeamOptions::floatingFrames) and solve again. */
+        bool inRange = true;
     };
     /** Static equilibrium of the beams: sets every beam's coordinates in
     @p state to those at which the beams' accelerations vanish at rest, with

@@ -639,18 +639,20 @@ void BeamSubsystem::Guts::rootAccelerationShares(const State& s, int b, Vector6d
     }
 }
 
-BeamSubsystem::Guts::LoadState BeamSubsystem::Guts::loadState(const State& s, int b,
-                                                            const char* caller) const {
-    // The subsystems' stages, not the system's: event triggers and measures
-    // are evaluated while the system is still completing the stage.
+void BeamSubsystem::Guts::requireStage(const State& s, Stage needed, const char* caller) const {
     const Stage stage = std::min(s.getSubsystemStage(matter().getMySubsystemIndex()),
                                  s.getSubsystemStage(getMySubsystemIndex()));
-    if (stage < Stage::Acceleration)
-        throw std::logic_error(std::string("flexbeam::Beam::") + caller +
-                               ": the state must be realized to Stage::Acceleration (it is "
-                               "at Stage::" +
-                               stage.getName() +
-                               "); call system.realize(state, SimTK::Stage::Acceleration)");
+    if (stage < needed)
+        throw std::logic_error(std::string("flexbeam::") + caller +
+                               ": the state must be realized to Stage::" + needed.getName() +
+                               " (it is at Stage::" + stage.getName() +
+                               "); call system.realize(state, SimTK::Stage::" +
+                               needed.getName() + ")");
+}
+
+BeamSubsystem::Guts::LoadState BeamSubsystem::Guts::loadState(const State& s, int b,
+                                                            const char* caller) const {
+    requireStage(s, Stage::Acceleration, (std::string("Beam::") + caller).c_str());
     const DynamicsCache& cache =
         Value<DynamicsCache>::downcast(getCacheEntry(s, dynamicsCache_)).get();
     const BeamCache& bc = cache.beams[b];

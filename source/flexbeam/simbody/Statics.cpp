@@ -409,7 +409,23 @@ BeamSubsystem::StaticSolution solveRest(const BeamSubsystem& self, State& state,
     }
     guts.rangeCheckOff = false;
     rest.accelerations(x); // leave the State at the solution
-    guts.checkRange(state, true); // an accepted state: its range is reported now
+    // The range verdict of every beam as the user made it, and the warning.
+    for (int b = 0; b < guts.numBeams(); ++b) {
+        if (guts.beam(b).laterPiece)
+            continue;
+        StaticSolution::RangeVerdict v;
+        v.beam = b;
+        v.localRotation = guts.localRotation(state, b);
+        v.rangeLimit = guts.beam(b).options.rangeLimit;
+        v.floatingFrames = int(guts.piecesOf(b).size());
+        v.inRange = !(v.localRotation > v.rangeLimit);
+        v.suggestedFloatingFrames =
+            v.inRange ? v.floatingFrames : guts.suggestFloatingFrames(state, b);
+        v.farOutside = !v.inRange && guts.farOutsideRange(state, b);
+        out.inRange = out.inRange && v.inRange;
+        out.ranges.push_back(v);
+    }
+    guts.checkRange(state, true, true); // a solution: its range is reported now
     return out;
 }
 

@@ -8,6 +8,7 @@
 
 #include "flexbeam/model/BeamModel.h"
 #include "flexbeam/simbody/BeamSubsystem.h"
+#include "flexbeam/simbody/detail/OnceWarning.h"
 
 #include <Simbody.h>
 #include <memory>
@@ -65,14 +66,11 @@ public:
         /** Models superseded by carry(), kept so that references handed out
         by Beam::getModel() stay valid. */
         std::vector<std::shared_ptr<const BeamModel>> superseded;
-        /** The range warning (BeamOptions::rangeLimit) was given for this
-        beam (for a split beam: on its first piece). */
-        mutable bool rangeWarned = false;
-        /** A state over the limit not yet known to be accepted by the
-        integration (checkRange()): its time and the warning it would give. */
-        mutable bool rangePending = false;
-        mutable double rangePendingTime = 0;
-        mutable std::string rangePendingWarning;
+        /** The range warning (BeamOptions::rangeLimit) and the out-of-plane
+        load warning (BeamOptions::outOfPlaneLoadShare) of this beam (for a
+        split beam: on its first piece), each given once. */
+        mutable detail::OnceWarning rangeWarning;
+        mutable detail::OnceWarning planeWarning;
         bool laterPiece = false; ///< a piece of a split beam other than its first
     };
     /** Kinematics of beam b's root frame F (Stage::Velocity). */
@@ -168,8 +166,31 @@ public:
     solution (@p accepted true: reported at once). */
     double localRotation(const SimTK::State& s, int b) const;
     int suggestFloatingFrames(const SimTK::State& s, int b) const;
-    void checkRange(const SimTK::State& s, bool accepted) const;
-    std::string rangeWarning(const SimTK::State& s, int b, double rotation) const;
+    /** The slopes (psi, chi) at every node of beam @p b (all its pieces)
+    relative to its first piece's frame, node 0 first. */
+    std::vector<Eigen::Vector2d> rotationsAlong(const SimTK::State& s, int b) const;
+    /** Judges every beam's range (BeamOptions::rangeLimit) and warns once
+    per beam. @p accepted: the state is one the integration has accepted, or
+    a static solution, judged at once; otherwise a candidate (see
+    RangeIndicator.cpp). @p statics: @p s is a static or steady solution
+    (the warning's wording). */
+    void checkRange(const SimTK::State& s, bool accepted, bool statics = false) const;
+    /** The out-of-plane load indicator (LoadPlaneIndicator.cpp): for a
+    planar beam (BeamOptions::outOfPlaneBending off), the largest specific
+    force (gravity and the inertial load of F's rigid motion, m/s^2) normal
+    to its x-y plane at its root or tip, @p normal, and the ratio of it to
+    the largest in-plane one (0 for a beam that bends out of plane;
+    infinity for a normal load without an in-plane one). Stage::Acceleration. */
+    double outOfPlaneLoadShare(const SimTK::State& s, int b, double& normal) const;
+    /** Warns once per planar beam whose outOfPlaneLoadShare() exceeds
+    BeamOptions::outOfPlaneLoadShare (called by checkRange()). */
+    void checkLoadPlane(const SimTK::State& s, int b, bool accepted, bool statics) const;
+    std::string rangeWarning(const SimTK::State& s, int b, double rotation,
+                             bool statics = false) const;
+    /** Whether beam @p b's current shape is so far outside the range that
+    not even one piece per element brings it within (the suggestion of
+    suggestFloatingFrames(), one piece per element, is then a first try). */
+    bool farOutsideRange(const SimTK::State& s, int b) const;
     /** Off while the static solve evaluates trial states (Statics.cpp). */
     mutable bool rangeCheckOff = false;
     std::vector<int> piecesOf(int b) const {
@@ -234,6 +255,13 @@ public:
     double gravityPotential(const SimTK::State& s, int b) const;
     SimTK::SpatialVec momentumInGround(const SimTK::State& s, int b) const;
 
+    /** Throws std::logic_error "flexbeam::@p caller: the state must be
+    realized to Stage::@p needed (it is at ...); call system.realize(...)"
+    unless both the matter subsystem and this one are realized to @p needed
+    (the subsystems' stages, not the system's: event triggers and measures
+    are evaluated while the system is still completing the stage).
+    @p caller names the class and function ("Beam::getTipDeflection"). */
+    void requireStage(const SimTK::State& s, SimTK::Stage needed, const char* caller) const;
     /** What beam b's load outputs need (Stage::Acceleration, else throws
     std::logic_error naming @p caller): its generalized coordinates, rates and
     accelerations, the root motion V and effective acceleration A (in F), the
