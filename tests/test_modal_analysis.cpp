@@ -846,7 +846,7 @@ TEST(ModalAnalysisInput, MessagesSayWhatToDo) {
         sb.beams.solveSteadyState(st);
         const ModalAnalysis a = analyzeModes(sb.system, st);
         EXPECT_TRUE(a.isStable());
-        EXPECT_EQ(a.modes().size(), 4u);
+        EXPECT_EQ(a.modes().size(), 8u); // 2 x 4 beam coordinates, the hub held
     }
     {
         // A rigid-body mode at rest: damping ratio 0.

@@ -152,8 +152,8 @@ void Beam::checkArcLength(const char* caller, double x) const {
 }
 
 SimTK::Transform Beam::findSectionTransformInGround(const State& s, double x) const {
-    guts_->requireStage(s, SimTK::Stage::Position, "Beam::findSectionTransformInGround");
     checkArcLength("findSectionTransformInGround", x);
+    guts_->requireStage(s, SimTK::Stage::Position, "Beam::findSectionTransformInGround");
     const auto [p, xl] = locate(x);
     const BeamModel& m = *guts_->beam(p).model;
     const Eigen::VectorXd q = m.toFE(guts_->q(s, p));
@@ -284,6 +284,15 @@ Transform Beam::findTipSectionInRootFrame(const State& s) const {
 }
 
 namespace {
+// The stage an output needs: an unsplit beam's own coordinates (Stage::Model),
+// or, split, the pieces' frames, which follow the earlier pieces' sections
+// (@p split: Position for where they are, Velocity for how they move).
+SimTK::Stage whenSplit(const Beam& b, SimTK::Stage split) {
+    return b.getNumPieces() > 1 ? split : SimTK::Stage::Model;
+}
+} // namespace
+
+namespace {
 // The tip section's angles relative to F: R_FS = Rz(psi) Ry(-chi) Rx(phi).
 Vec3 tipAngles(const Transform& X_FS) {
     const Vec3 a = X_FS.R().convertThreeAxesRotationToThreeAngles(
@@ -293,65 +302,67 @@ Vec3 tipAngles(const Transform& X_FS) {
 } // namespace
 
 double Beam::getTipDeflection(const State& s) const {
-    guts_->requireStage(s, SimTK::Stage::Position, "Beam::getTipDeflection");
+    guts_->requireStage(s, whenSplit(*this, SimTK::Stage::Position), "Beam::getTipDeflection");
     if (getNumPieces() > 1)
         return findTipSectionInRootFrame(s).p()[1];
     return getModel().lateralDisplacement(getModel().toFE(guts_->q(s, index_)), getModel().length())[0];
 }
 double Beam::getTipOutOfPlaneDeflection(const State& s) const {
-    guts_->requireStage(s, SimTK::Stage::Position, "Beam::getTipOutOfPlaneDeflection");
+    guts_->requireStage(s, whenSplit(*this, SimTK::Stage::Position), "Beam::getTipOutOfPlaneDeflection");
     if (getNumPieces() > 1)
         return findTipSectionInRootFrame(s).p()[2];
     return getModel().lateralDisplacement(getModel().toFE(guts_->q(s, index_)), getModel().length())[1];
 }
 double Beam::getTipDeflectionRate(const State& s) const {
-    guts_->requireStage(s, SimTK::Stage::Velocity, "Beam::getTipDeflectionRate");
+    guts_->requireStage(s, whenSplit(*this, SimTK::Stage::Velocity),
+                        "Beam::getTipDeflectionRate");
     if (getNumPieces() > 1)
         return calcSectionMotion(s, getLength()).velocity[1];
     return getModel().lateralDisplacement(getModel().toFE(guts_->qd(s, index_)), getModel().length())[0];
 }
 double Beam::getTipOutOfPlaneDeflectionRate(const State& s) const {
-    guts_->requireStage(s, SimTK::Stage::Velocity, "Beam::getTipOutOfPlaneDeflectionRate");
+    guts_->requireStage(s, whenSplit(*this, SimTK::Stage::Velocity),
+                        "Beam::getTipOutOfPlaneDeflectionRate");
     if (getNumPieces() > 1)
         return calcSectionMotion(s, getLength()).velocity[2];
     return getModel().lateralDisplacement(getModel().toFE(guts_->qd(s, index_)), getModel().length())[1];
 }
 double Beam::getTipOutOfPlaneSlope(const State& s) const {
-    guts_->requireStage(s, SimTK::Stage::Position, "Beam::getTipOutOfPlaneSlope");
+    guts_->requireStage(s, whenSplit(*this, SimTK::Stage::Position), "Beam::getTipOutOfPlaneSlope");
     if (getNumPieces() > 1)
         return tipAngles(findTipSectionInRootFrame(s))[1];
     return getModel().outOfPlaneSlope(getModel().toFE(guts_->q(s, index_)), getModel().length());
 }
 double Beam::getTipTwist(const State& s) const {
-    guts_->requireStage(s, SimTK::Stage::Position, "Beam::getTipTwist");
+    guts_->requireStage(s, whenSplit(*this, SimTK::Stage::Position), "Beam::getTipTwist");
     if (getNumPieces() > 1)
         return tipAngles(findTipSectionInRootFrame(s))[2];
     return getModel().twist(getModel().toFE(guts_->q(s, index_)), getModel().length());
 }
 double Beam::getTipAxialDisplacement(const State& s) const {
-    guts_->requireStage(s, SimTK::Stage::Position, "Beam::getTipAxialDisplacement");
+    guts_->requireStage(s, whenSplit(*this, SimTK::Stage::Position), "Beam::getTipAxialDisplacement");
     if (getNumPieces() > 1)
         return findTipSectionInRootFrame(s).p()[0] - getLength();
     return getModel().displacement(getModel().toFE(guts_->q(s, index_)), getModel().length())[0];
 }
 double Beam::getTipSlope(const State& s) const {
-    guts_->requireStage(s, SimTK::Stage::Position, "Beam::getTipSlope");
+    guts_->requireStage(s, whenSplit(*this, SimTK::Stage::Position), "Beam::getTipSlope");
     if (getNumPieces() > 1)
         return tipAngles(findTipSectionInRootFrame(s))[0];
     return getModel().slope(getModel().toFE(guts_->q(s, index_)), getModel().length());
 }
 
 Vec3 Beam::getDisplacement(const State& s, double x) const {
-    guts_->requireStage(s, SimTK::Stage::Position, "Beam::getDisplacement");
     checkArcLength("getDisplacement", x);
+    guts_->requireStage(s, whenSplit(*this, SimTK::Stage::Position), "Beam::getDisplacement");
     if (getNumPieces() > 1)
         return ~guts_->X_GF(s, index_) * findPointLocationInGround(s, x) - Vec3(x, 0, 0);
     return toSimTK(Eigen::Vector3d(getModel().displacement(getModel().toFE(guts_->q(s, index_)), x)));
 }
 
 SectionMotion Beam::calcSectionMotion(const State& s, double x) const {
-    guts_->requireStage(s, SimTK::Stage::Velocity, "Beam::calcSectionMotion");
     checkArcLength("calcSectionMotion", x);
+    guts_->requireStage(s, whenSplit(*this, SimTK::Stage::Velocity), "Beam::calcSectionMotion");
     const auto [p, xl] = locate(x);
     const BeamModel& m = *guts_->beam(p).model;
     const SectionMotion local =
@@ -377,8 +388,8 @@ SectionMotion Beam::calcSectionMotion(const State& s, double x) const {
 }
 
 Vec3 Beam::findPointLocationInGround(const State& s, double x) const {
-    guts_->requireStage(s, SimTK::Stage::Position, "Beam::findPointLocationInGround");
     checkArcLength("findPointLocationInGround", x);
+    guts_->requireStage(s, SimTK::Stage::Position, "Beam::findPointLocationInGround");
     const auto [p, xl] = locate(x);
     const BeamModel& m = *guts_->beam(p).model;
     const Eigen::Vector3d u = m.displacement(m.toFE(guts_->q(s, p)), xl);

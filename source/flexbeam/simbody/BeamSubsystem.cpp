@@ -104,7 +104,7 @@ const Vec3& BeamSubsystem::getGravity() const {
     return getGuts().gravity();
 }
 Vec3 BeamSubsystem::getGravity(const State& state) const {
-    getGuts().requireStage(state, SimTK::Stage::Instance, "BeamSubsystem::getGravity");
+    getGuts().requireStage(state, SimTK::Stage::Model, "BeamSubsystem::getGravity");
     return getGuts().gravityIn(state);
 }
 void BeamSubsystem::setShowDeformedShape(bool show) {
