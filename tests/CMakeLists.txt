@@ -94,6 +94,14 @@ add_test(NAME Docs.QuotedFigureCheckCatchesDrift
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_numbers_selftest.sh
                  ${CMAKE_SOURCE_DIR}/validation/check_numbers.py)
 
+# The arm's quoted split run is chosen by its error, not by its speed-up:
+# changed wall times (a load) change neither the run nor its quoted error.
+if(FLEXBEAM_BUILD_VALIDATION)
+    add_test(NAME Validation.ArmSplitRunIsChosenByItsErrorNotByAWallTime
+             COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/validation/check_arm_selection.py
+                     ${CMAKE_SOURCE_DIR}/validation)
+endif()
+
 # The README keeps documenting every public feature: every public type and
 # option field is named in it, every reference to a README section points to
 # a heading that exists (tests/docs/check_readme.py), and the guard can fail.

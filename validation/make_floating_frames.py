@@ -87,7 +87,11 @@ def main():
             sp = wall_needed / r["wall_s"]
             arm_rows.append((case, key, r.get("pieces", 1), r["modes"], err / amp, r["wall_s"],
                              m_needed, sp, r["steps"]))
-            if r.get("pieces", 1) > 1 and (best is None or sp > best[1]):
+            # The split run quoted is the most accurate one (its error, a
+            # deterministic figure), never the fastest: a speed-up is a wall
+            # time's property, and a busy machine would change which run is
+            # quoted (and its error with it).
+            if r.get("pieces", 1) > 1 and (best is None or err / amp < best[2]):
                 best = (key, sp, err / amp, r["steps"], m_needed, wall_needed)
         if best:
             speedups[case] = {"run": best[0], "speedup": best[1], "relative_error": best[2],
@@ -104,7 +108,10 @@ def main():
             "the links section's large amplitude (Theta = 1 rad) and at twice it "
             "(Theta = 2 rad). The equal-accuracy speed-up compares with the RFE chain that "
             "reaches the same error (its second-order law, its wall time extrapolated from "
-            "the two finest chains); wall times measured side by side in one run.\n")
+            "the two finest chains); wall times measured side by side in one run, so the "
+            "speed-ups (and the chain's cost exponent fitted to two of them) are this "
+            "machine's, as loaded as it was: information, not checked figures. The split run "
+            "quoted below is chosen by its error, not by its speed-up.\n")
         L.append("| case | run | pieces | modes | RMS link 1 tip / amplitude | wall [s] | steps | "
                  "RFE m for equal accuracy | speed-up |")
         L.append("|---|---|---|---|---|---|---|---|---|")
@@ -116,7 +123,7 @@ def main():
         for case, v in speedups.items():
             f = v["rfe_finest"]
             L.append(
-                f"Theta = {links[case]['theta_rad']:g} rad: the best split run is `{v['run']}` "
+                f"Theta = {links[case]['theta_rad']:g} rad: the most accurate split run is `{v['run']}` "
                 f"({v['steps']} steps), {v['speedup']:.1f}x faster than the RFE chain of the "
                 f"same error (m = {v['rfe_m_equal_accuracy']:.0f} per link, "
                 f"{v['rfe_wall_equal_accuracy_s']:.0f} s from the finest chain's "
