@@ -23,13 +23,32 @@
 //                           hub with one n = 16 beam (flexbeam's share of what
 //                           Simbody's interpolated reports and State snapshots cost);
 //                           b = 2 the bare hub with an empty BeamSubsystem
+//   Paired/<figure>         a ratio the README checks (nonuniform_over_uniform_n16,
+//                           t512_over_t16, state_copy_ratio, ...), measured so
+//                           that a load on the machine cannot move it: the
+//                           models' right-hand sides in alternating blocks of
+//                           ~0.3 ms each (the order reversed every round), each
+//                           block timed in this thread's CPU time, the figure
+//                           computed per round and its median over the rounds
+//                           reported (counter "figure"; "t<i>_ns" the medians
+//                           of each model's time per call). A load that comes
+//                           and goes (another user's build) meets both sides of
+//                           a round alike; a round it does disturb is an
+//                           outlier the median drops. The benchmarks above,
+//                           one model at a time, are the absolute costs: this
+//                           machine's, as loaded as it was.
 //
 // Run: bench_rhs --benchmark_out=rhs.json --benchmark_out_format=json
 #include "flexbeam/flexbeam.h"
 
 #include <Simbody.h>
 #include <benchmark/benchmark.h>
+#include <algorithm>
+#include <ctime>
+#include <functional>
 #include <memory>
+#include <string>
+#include <vector>
 
 using flexbeam::BeamOptions;
 using flexbeam::BeamSection;
@@ -294,33 +313,41 @@ BENCHMARK(Carried)->ArgsProduct({{0, 1, 2}, {0, 3}});
 // A chain of three flexible links (n = 8 each): shoulder pin, link 1, elbow
 // carried at its tip, pin, link 2, wrist carried, pin, link 3, payload
 // carried; everything on Planar mobilizers.
-void ThreeLinkChain(benchmark::State& st) {
+struct ThreeLinks {
     SimTK::MultibodySystem system;
-    SimTK::SimbodyMatterSubsystem matter(system);
-    SimTK::GeneralForceSubsystem forces(system);
-    flexbeam::BeamSubsystem beams(system);
-    const SimTK::Body::Rigid housing(
-        SimTK::MassProperties(0.2, SimTK::Vec3(0), SimTK::Inertia(1e-3, 1e-3, 1e-3)));
-    BeamOptions o = baseOptions(8);
-    o.length = 0.6;
+    SimTK::SimbodyMatterSubsystem matter{system};
+    SimTK::GeneralForceSubsystem forces{system};
+    flexbeam::BeamSubsystem beams{system};
     std::vector<std::unique_ptr<flexbeam::Beam>> links;
-    SimTK::MobilizedBody parent = matter.Ground();
-    for (int i = 0; i < 3; ++i) {
-        SimTK::MobilizedBody::Pin joint(parent, SimTK::Transform(), housing, SimTK::Transform());
-        links.push_back(std::make_unique<flexbeam::Beam>(beams, joint, SimTK::Transform(),
-                                                         section(), o));
-        SimTK::MobilizedBody::Planar tip(joint, SimTK::Transform(SimTK::Vec3(o.length, 0, 0)),
-                                         housing, SimTK::Transform());
-        links.back()->carry(tip, o.length);
-        parent = tip;
-    }
-    SimTK::State state = system.realizeTopology();
-    beams.assembleCarriedBodies(state);
-    system.realize(state, SimTK::Stage::Acceleration);
-    for (auto _ : st) {
-        state.updQ()[0] += 1e-15;
+    SimTK::State state;
+    ThreeLinks() {
+        const SimTK::Body::Rigid housing(
+            SimTK::MassProperties(0.2, SimTK::Vec3(0), SimTK::Inertia(1e-3, 1e-3, 1e-3)));
+        BeamOptions o = baseOptions(8);
+        o.length = 0.6;
+        SimTK::MobilizedBody parent = matter.Ground();
+        for (int i = 0; i < 3; ++i) {
+            SimTK::MobilizedBody::Pin joint(parent, SimTK::Transform(), housing,
+                                            SimTK::Transform());
+            links.push_back(std::make_unique<flexbeam::Beam>(beams, joint, SimTK::Transform(),
+                                                             section(), o));
+            SimTK::MobilizedBody::Planar tip(joint, SimTK::Transform(SimTK::Vec3(o.length, 0, 0)),
+                                             housing, SimTK::Transform());
+            links.back()->carry(tip, o.length);
+            parent = tip;
+        }
+        state = system.realizeTopology();
+        beams.assembleCarriedBodies(state);
         system.realize(state, SimTK::Stage::Acceleration);
-        benchmark::DoNotOptimize(state.getZDot());
+    }
+};
+
+void ThreeLinkChain(benchmark::State& st) {
+    ThreeLinks m;
+    for (auto _ : st) {
+        m.state.updQ()[0] += 1e-15;
+        m.system.realize(m.state, SimTK::Stage::Acceleration);
+        benchmark::DoNotOptimize(m.state.getZDot());
     }
     st.counters["links"] = 3;
 }
@@ -328,22 +355,31 @@ BENCHMARK(ThreeLinkChain);
 
 } // namespace
 
-void StateCopy(benchmark::State& st) {
-    if (st.range(0) == 0 || st.range(0) == 2) {
-        SimTK::MultibodySystem system;
-        SimTK::SimbodyMatterSubsystem matter(system);
-        SimTK::GeneralForceSubsystem forces(system);
-        std::unique_ptr<flexbeam::BeamSubsystem> empty;
-        if (st.range(0) == 2) empty = std::make_unique<flexbeam::BeamSubsystem>(system);
+// A pinned hub without flexbeam (emptySubsystem: with an empty
+// BeamSubsystem), realized through Stage::Acceleration.
+struct BareHub {
+    SimTK::MultibodySystem system;
+    SimTK::SimbodyMatterSubsystem matter{system};
+    SimTK::GeneralForceSubsystem forces{system};
+    std::unique_ptr<flexbeam::BeamSubsystem> empty;
+    SimTK::State state;
+    explicit BareHub(bool emptySubsystem) {
+        if (emptySubsystem) empty = std::make_unique<flexbeam::BeamSubsystem>(system);
         SimTK::MobilizedBody::Pin hub(matter.Ground(), SimTK::Transform(),
                                       SimTK::Body::Rigid(SimTK::MassProperties(
                                           1, SimTK::Vec3(0), SimTK::Inertia(0.6, 0.6, 1.16))),
                                       SimTK::Transform());
-        SimTK::State s = system.realizeTopology();
-        hub.setRate(s, 3.473);
-        system.realize(s, SimTK::Stage::Acceleration);
+        state = system.realizeTopology();
+        hub.setRate(state, 3.473);
+        system.realize(state, SimTK::Stage::Acceleration);
+    }
+};
+
+void StateCopy(benchmark::State& st) {
+    if (st.range(0) == 0 || st.range(0) == 2) {
+        BareHub h(st.range(0) == 2);
         for (auto _ : st) {
-            SimTK::State copy(s);
+            SimTK::State copy(h.state);
             benchmark::DoNotOptimize(copy.getY());
         }
         return;
@@ -392,5 +428,142 @@ void NonUniformEvaluate(benchmark::State& st) {
     evaluateLoop(st, flexbeam::BeamModel(profile, baseOptions(16)));
 }
 BENCHMARK(NonUniformEvaluate)->Arg(0)->Arg(1);
+
+// ---- Paired: the checked ratios, load-proof --------------------------------
+using Unit = std::function<void()>;
+using Units = std::vector<Unit>;
+
+double threadCpuNs() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return 1e9 * double(ts.tv_sec) + double(ts.tv_nsec);
+}
+
+double median(std::vector<double> v) {
+    if (v.empty()) return NAN;
+    std::sort(v.begin(), v.end());
+    const std::size_t h = v.size() / 2;
+    return v.size() % 2 ? v[h] : 0.5 * (v[h - 1] + v[h]);
+}
+
+// One right-hand side of a model: positions invalidated, realized through
+// Stage::Acceleration (as RealizeAcceleration, Feature, Carried above).
+template <class M>
+Unit realizeUnit(std::shared_ptr<M> m) {
+    return [m] {
+        m->state.updQ()[0] += 1e-15;
+        m->system.realize(m->state, SimTK::Stage::Acceleration);
+        benchmark::DoNotOptimize(m->state.getZDot());
+    };
+}
+Unit beamUnit(int n, const BeamOptions& o = BeamOptions(),
+              const flexbeam::SectionProfile& profile = section(), bool withBeam = true) {
+    BeamOptions opt = o;
+    opt.length = 1.8;
+    opt.numElements = n;
+    return realizeUnit(std::make_shared<Model>(1, withBeam, opt, profile));
+}
+Unit evaluateUnit(const flexbeam::SectionProfile& profile) {
+    auto model = std::make_shared<flexbeam::BeamModel>(profile, baseOptions(16));
+    const Eigen::VectorXd q = model->staticTipLoadShape(-0.229);
+    const Eigen::VectorXd qd = 0.1 * q;
+    flexbeam::FrameMotion V;
+    V.omega = Eigen::Vector3d(0, 0, 3.473);
+    V.velocity = Eigen::Vector3d(0, 3.473 * 0.121, 0);
+    return [model, q, qd, V] { benchmark::DoNotOptimize(model->evaluate(q, qd, V)); };
+}
+template <class M>
+Unit copyUnit(std::shared_ptr<M> m) {
+    return [m] {
+        SimTK::State copy(m->state);
+        benchmark::DoNotOptimize(copy.getY());
+    };
+}
+BeamOptions modal(int k) {
+    BeamOptions o = baseOptions(16);
+    if (k > 0) {
+        o.modal.enabled = true;
+        o.modal.numModes = k;
+    }
+    return o;
+}
+
+void Paired(benchmark::State& st, std::function<Units()> make,
+            std::function<double(const std::vector<double>&)> figure) {
+    const Units units = make();
+    const std::size_t n = units.size();
+    // Calls per block: about 0.3 ms of CPU time each.
+    std::vector<int> calls(n, 1);
+    for (std::size_t i = 0; i < n; ++i) {
+        for (int k = 0; k < 3; ++k) units[i]();
+        const double c0 = threadCpuNs();
+        for (int k = 0; k < 10; ++k) units[i]();
+        const double per = std::max((threadCpuNs() - c0) / 10, 1.0);
+        calls[i] = std::max(1, int(3e5 / per));
+    }
+    std::vector<double> t(n), values;
+    std::vector<std::vector<double>> each(n);
+    long round = 0;
+    for (auto _ : st) {
+        for (std::size_t j = 0; j < n; ++j) {
+            const std::size_t i = round % 2 == 0 ? j : n - 1 - j;
+            const double c0 = threadCpuNs();
+            for (int k = 0; k < calls[i]; ++k) units[i]();
+            t[i] = (threadCpuNs() - c0) / calls[i];
+            each[i].push_back(t[i]);
+        }
+        values.push_back(figure(t));
+        ++round;
+    }
+    st.counters["figure"] = median(values);
+    for (std::size_t i = 0; i < n; ++i)
+        st.counters["t" + std::to_string(i) + "_ns"] = median(each[i]);
+    st.counters["rounds"] = double(round);
+}
+double ratio10(const std::vector<double>& t) { return t[1] / t[0]; }
+
+// PAIRED(name, make, figure): make and figure may hold commas (a macro's
+// variadic arguments are passed on whole).
+#define PAIRED(name, ...)                                                            \
+    BENCHMARK_CAPTURE(Paired, name, __VA_ARGS__)->Repetitions(1)->MinTime(0.3)      \
+        ->Unit(benchmark::kMicrosecond)
+PAIRED(nonuniform_over_uniform_n16,
+       [] { return Units{beamUnit(16), beamUnit(16, BeamOptions(), taperedTable())}; },
+       ratio10);
+PAIRED(evaluate_nonuniform_over_uniform_n16,
+       [] { return Units{evaluateUnit(section()), evaluateUnit(taperedTable())}; }, ratio10);
+PAIRED(t512_over_t16, [] { return Units{beamUnit(16), beamUnit(512)}; }, ratio10);
+// (embedded n = 16 minus the bare hub's realization) over BeamModel::evaluate.
+PAIRED(added_over_beam_n16,
+       [] { return Units{beamUnit(16), beamUnit(16, BeamOptions(), section(), false),
+                         evaluateUnit(section())}; },
+       [](const std::vector<double>& t) { return (t[0] - t[1]) / t[2]; });
+PAIRED(modal_k3_over_bare_hub,
+       [] { return Units{beamUnit(16, BeamOptions(), section(), false),
+                         realizeUnit(std::make_shared<Model>(1, true, modal(3)))}; },
+       ratio10);
+PAIRED(carried_over_tip_mass_planar_fe_n16,
+       [] { return Units{realizeUnit(std::make_shared<CarrierModel>(0, modal(0))),
+                         realizeUnit(std::make_shared<CarrierModel>(1, modal(0)))}; },
+       ratio10);
+PAIRED(carried_over_tip_mass_planar_modal_k3,
+       [] { return Units{realizeUnit(std::make_shared<CarrierModel>(0, modal(3))),
+                         realizeUnit(std::make_shared<CarrierModel>(1, modal(3)))}; },
+       ratio10);
+PAIRED(carried_over_tip_mass_free_fe_n16,
+       [] { return Units{realizeUnit(std::make_shared<CarrierModel>(0, modal(0))),
+                         realizeUnit(std::make_shared<CarrierModel>(2, modal(0)))}; },
+       ratio10);
+PAIRED(carried_over_tip_mass_free_modal_k3,
+       [] { return Units{realizeUnit(std::make_shared<CarrierModel>(0, modal(3))),
+                         realizeUnit(std::make_shared<CarrierModel>(2, modal(3)))}; },
+       ratio10);
+PAIRED(three_flexible_links_over_one_beam_n16,
+       [] { return Units{beamUnit(16), realizeUnit(std::make_shared<ThreeLinks>())}; },
+       ratio10);
+PAIRED(state_copy_ratio,
+       [] { return Units{copyUnit(std::make_shared<BareHub>(false)),
+                         copyUnit(std::make_shared<Model>(1, true, baseOptions(16)))}; },
+       ratio10);
 
 BENCHMARK_MAIN();

@@ -16,8 +16,30 @@ import numpy as np  # noqa: E402
 
 
 def ns(b):
+    """A benchmark's time per iteration [ns] (real time: this machine's, as
+    loaded as it was)."""
     scale = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}[b["time_unit"]]
     return b["real_time"] * scale
+
+
+def paired(B, name):
+    """A ratio of costs the README checks, from bench_rhs's Paired/<name>: the
+    models' right-hand sides in alternating blocks, CPU time, the median over
+    the rounds of the ratio per round, which a load on the machine cannot
+    move (the ratio of two separate benchmarks' real times, taken at other
+    moments of the run, is what a load moves)."""
+    b = B.get("Paired/" + name)
+    if b is None:
+        sys.exit(f"make_performance: bench_rhs.json has no Paired/{name} (bench_rhs of this build "
+                 "measures every checked ratio as a Paired benchmark)")
+    return b["figure"]
+
+
+def bench_name(b):
+    """A benchmark's name without the settings Google Benchmark appends
+    (Paired/x/min_time:0.300/repeats:1 -> Paired/x)."""
+    return "/".join(p for p in b["name"].split("/")
+                    if not p.startswith(("min_time:", "repeats:", "iterations:")))
 
 
 def outcome(r):
@@ -69,7 +91,8 @@ def main():
         bench = json.load(f)
     with open(os.path.join(out, "performance_runs.json")) as f:
         runs = json.load(f, strict=False)
-    B = {b["name"]: b for b in bench["benchmarks"] if b.get("run_type", "iteration") == "iteration"}
+    B = {bench_name(b): b for b in bench["benchmarks"]
+         if b.get("run_type", "iteration") == "iteration"}
 
     # ---------------------------------------------------------------- 1. RHS
     n_list = sorted(int(k.split("/")[1]) for k in B if k.startswith("RealizeAcceleration/"))
@@ -95,9 +118,11 @@ def main():
         if k.startswith("Carried/"):
             _, c, modes = k.split("/")
             carried[(int(c), int(modes))] = ns(v)
-    carried_ratio = {f"{'planar' if c == 1 else 'free'}_{'fe_n16' if m == 0 else f'modal_k{m}'}":
-                     carried[(c, m)] / carried[(0, m)]
-                     for (c, m) in carried if c > 0 and (0, m) in carried}
+    carried_ratio = {}
+    for (c, m) in carried:
+        if c > 0 and (0, m) in carried:
+            name = f"{'planar' if c == 1 else 'free'}_{'fe_n16' if m == 0 else f'modal_k{m}'}"
+            carried_ratio[name] = paired(B, "carried_over_tip_mass_" + name)
     three_links = ns(B["ThreeLinkChain"]) if "ThreeLinkChain" in B else None
 
     # ------------------------------------------------------------ 2. frontier
@@ -123,6 +148,11 @@ def main():
     side = {h["what"]: h for h in H.get("runs", [])}
 
     def ratio(h):
+        """The recorder's cost over stepTo's: their smallest CPU times of the
+        alternating runs (load-proof); the median wall times' ratio where an
+        older performance_runs.json has no CPU times."""
+        if h and h.get("stepto_cpu_s"):
+            return h["recorder_cpu_s"] / h["stepto_cpu_s"]
         return h["recorder_wall_s"] / h["stepto_wall_s"] if h and h.get("stepto_wall_s") else None
     k1 = side.get("modal_k1_acc1e-06")
     k1_loose = side.get("modal_k1_acc0.0001")
@@ -142,7 +172,8 @@ def main():
         "ex42_best_1pct_before_s": best1["stepto_wall_s"] if best1 else None,
         "state_copy_ns": {"bare_hub": copy_bare, "hub_beam_n16": copy_beam,
                           "hub_empty_beam_subsystem": copy_empty},
-        "state_copy_ratio": copy_beam / copy_bare if copy_bare and copy_beam else None,
+        "state_copy_ratio": paired(B, "state_copy_ratio")
+        if copy_bare and copy_beam else None,
         "targets": {"recorder_over_stepto": 0.2, "ex42_best_1pct_s": 0.030,
                     "state_copy_ratio": 1.25},
     }
@@ -177,8 +208,11 @@ def main():
                for r in runs["runs"] if r["group"] == "slender"]
 
     perf = {
+        # How the checked ratios were measured (bench_rhs Paired/<figure>).
+        "paired": {k.split("/", 1)[1]: {"figure": v["figure"], "rounds": int(v["rounds"])}
+                   for k, v in B.items() if k.startswith("Paired/")},
         "rhs": {"n": n_list, "ns_per_rhs": t_rhs, "beam_eval_ns": t_eval, "exponent": exponent,
-                "t512_over_t16": t512 / t16,
+                "t512_over_t16": paired(B, "t512_over_t16"),
                 "embedded_over_standalone_n16": t16 / standalone16,
                 # Issue targets: flexbeam's added cost (embedded realization
                 # minus the rigid system's alone) over the beam evaluation,
@@ -186,8 +220,8 @@ def main():
                 # Measurements (their targets are retired: the extra
                 # forward-dynamics pass for A0 is inherent in a force
                 # subsystem whose reaction depends on the hub's acceleration).
-                "added_over_beam_n16": (t16 - rigid) / t_eval[n_list.index(16)],
-                "modal_k3_over_bare_hub": features["modal_k3"] / rigid
+                "added_over_beam_n16": paired(B, "added_over_beam_n16"),
+                "modal_k3_over_bare_hub": paired(B, "modal_k3_over_bare_hub")
                 if "modal_k3" in features else None,
                 "split_n16_ns": {"beam_evaluation": t_eval[n_list.index(16)],
                                  "coupling_and_bookkeeping": coupling16,
@@ -200,7 +234,7 @@ def main():
                 # side by side in one run: the ratio holds when the machine's
                 # speed does not (the absolute time moved 74 -> 117 us).
                 "three_flexible_links_over_one_beam_n16":
-                    three_links / features["ccm_base"]
+                    paired(B, "three_flexible_links_over_one_beam_n16")
                     if three_links and "ccm_base" in features else None},
         # Large deflection: the n = 16 beam in k floating frames over the
         # same beam unsplit, side by side (target <= 2 for k = 4).
@@ -208,11 +242,10 @@ def main():
         # uniform one, side by side (target <= 1.05): the variation is paid
         # when the operators are assembled, not per right-hand side.
         "nonuniform": {
-            "nonuniform_over_uniform_n16": ns(B["NonUniform/1"]) / ns(B["NonUniform/0"])
+            "nonuniform_over_uniform_n16": paired(B, "nonuniform_over_uniform_n16")
             if "NonUniform/1" in B else None,
-            "evaluate_nonuniform_over_uniform_n16":
-                ns(B["NonUniformEvaluate/1"]) / ns(B["NonUniformEvaluate/0"])
-                if "NonUniformEvaluate/1" in B else None,
+            "evaluate_nonuniform_over_uniform_n16": paired(B, "evaluate_nonuniform_over_uniform_n16")
+            if "NonUniformEvaluate/1" in B else None,
             "ns": {k: ns(B[k]) for k in ("NonUniform/0", "NonUniform/1", "NonUniformEvaluate/0",
                                          "NonUniformEvaluate/1") if k in B},
             "target": 1.05},
@@ -337,14 +370,19 @@ def main():
     L = ["# flexbeam performance: cost, speed-accuracy trade-off, stability\n",
          "Produced by `./validation/run.sh` (`validation/bench_rhs.cpp` with Google Benchmark, "
          "`validation/performance.cpp`, this script). All times were measured side by side in one "
-         "run on a shared 2-core machine: compare ratios, not absolute values.\n",
+         "run on a shared 2-core machine: compare ratios, not absolute values. The ratios the "
+         "README checks are measured so that a load on the machine cannot move them: the costs' "
+         "ratios by bench_rhs's Paired benchmarks (the models in alternating blocks of ~0.3 ms, "
+         "CPU time, the median over the rounds of the ratio per round), the history routes' "
+         "ratios from the smallest CPU times of alternating runs. Every wall time is this "
+         "machine's, as loaded as it was.\n",
          "## 1. Cost per right-hand side\n",
          "| n | realize to Acceleration [us] | beam evaluation [us] |", "|---|---|---|"]
     for n, a, b in zip(n_list, t_rhs, t_eval):
         L.append(f"| {n} | {a / 1e3:.1f} | {b / 1e3:.1f} |")
     L.append("")
     L.append(f"- Scaling exponent (n >= 16): **{exponent:.2f}** (target: linear); "
-             f"t(512)/t(16) = **{t512 / t16:.1f}** (target <= 40).")
+             f"t(512)/t(16) = **{perf['rhs']['t512_over_t16']:.1f}** (paired; target <= 40).")
     L.append(f"- Embedded in Simbody / standalone physics core with the hub equation at n = 16: "
              f"**{t16 / standalone16:.2f}** (target <= 2). Split of the embedded cost at n = 16: beam "
              f"evaluation {t_eval[n_list.index(16)] / 1e3:.1f} us; Simbody's own realization of the "
@@ -362,15 +400,17 @@ def main():
                  f"{t_eval[n_list.index(16)] / 1e3:.1f} us there, less than Simbody's realization "
                  f"of the bare one-body system. The overhead does not grow with n, so the ratio "
                  f"falls as n grows.{tail}")
-    added = (t16 - rigid) / t_eval[n_list.index(16)]
-    k3 = features["modal_k3"] / rigid if "modal_k3" in features else float("nan")
+    added = perf["rhs"]["added_over_beam_n16"]
+    pa = B["Paired/added_over_beam_n16"]
+    added_us = (pa["t0_ns"] - pa["t1_ns"]) / 1e3
+    k3 = perf["rhs"]["modal_k3_over_bare_hub"] or float("nan")
     L.append(f"- flexbeam's added cost over the beam evaluation at n = 16 (embedded minus the "
              f"bare hub's realization, over BeamModel::evaluate): **{added:.2f}**; a 3-mode beam "
              f"on a pinned hub over the bare hub: **{k3:.2f}** (measurements; their former "
              f"targets 1.3 and 1.6 are retired: the extra forward-dynamics pass for A0 is "
              f"inherent in a force subsystem whose reaction depends on the hub's acceleration). One "
              f"SimbodyMatterSubsystem::calcAcceleration (A0, a second forward-dynamics pass of the "
-             f"rigid system) costs {calc / 1e3:.2f} us of the added {(t16 - rigid) / 1e3:.2f} us; "
+             f"rigid system) costs {calc / 1e3:.2f} us of the added {added_us:.2f} us (paired); "
              f"the README (Choosing speed or accuracy) has the profile.")
     L.append("\n![rhs scaling](figures/perf_rhs_scaling.png)\n")
     L.append("Per-feature cost at n = 16 (realize to Acceleration):\n")
@@ -512,7 +552,7 @@ def main():
             L.append(f"- Example 4.2, 1 mode, 20 s, 2000 samples, {label}: recorder "
                      f"**{x['recorder_wall_s'] * 1e3:.1f} ms** ({x['recorder_steps']} steps) against "
                      f"stepTo per sample {x['stepto_wall_s'] * 1e3:.1f} ms ({x['stepto_steps']} "
-                     f"steps): ratio **{r_:.3f}** (target <= 0.2: {'met' if r_ <= 0.2 else 'MISSED'}).")
+                     f"steps): ratio of their smallest CPU times **{r_:.3f}** (target <= 0.2: {'met' if r_ <= 0.2 else 'MISSED'}).")
     if best1:
         L.append(f"- Cheapest run of Example 4.2's frontier within 1 % RMS of the amplitude: "
                  f"**{h['ex42_best_1pct_variant']}**, alone: **{best1['recorder_wall_s'] * 1e3:.1f} ms** "

@@ -33,6 +33,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -47,6 +48,14 @@ namespace {
 
 double seconds(const std::chrono::steady_clock::time_point& t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// This thread's CPU time [s]: what a cost measured on a busy machine should
+// be taken from (another process on the core moves the wall time, not this).
+double threadCpuSeconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 
 // A beam on a hub driven at a constant rate about z (Motion::Steady).
@@ -449,31 +458,41 @@ int main(int argc, char** argv) {
             SimTK::State st = system.realizeTopology();
             hub.setRate(st, 3.473);
             system.realize(st, SimTK::Stage::Acceleration);
-            std::vector<double> tLin, tRhs;
+            // The wall times are medians of 7 alternating repetitions (this
+            // machine's, as loaded as it was); the cost in right-hand sides is
+            // the ratio of the two smallest CPU times (this thread's own),
+            // which a load on the machine hardly moves.
+            std::vector<double> tLin, tRhs, cLin, cRhs;
             int evaluations = 0;
             SimTK::Vector x = beam.getQ(st);
             for (int rep = 0; rep < 7; ++rep) {
                 auto t0 = std::chrono::steady_clock::now();
+                double c0 = threadCpuSeconds();
                 const LinearModel lm = linearize(system, st);
+                cLin.push_back(threadCpuSeconds() - c0);
                 tLin.push_back(seconds(t0));
                 evaluations = lm.numEvaluations();
                 SimTK::State w = st;
                 const int R = 400;
                 t0 = std::chrono::steady_clock::now();
+                c0 = threadCpuSeconds();
                 for (int i = 0; i < R; ++i) {
                     x[i % x.size()] += (i % 2 ? -1e-9 : 1e-9);
                     beam.setQ(w, x);
                     system.realize(w, SimTK::Stage::Acceleration);
                 }
+                cRhs.push_back((threadCpuSeconds() - c0) / R);
                 tRhs.push_back(seconds(t0) / R);
             }
             std::sort(tLin.begin(), tLin.end());
             std::sort(tRhs.begin(), tRhs.end());
-            const double costInRhs = tLin[3] / tRhs[3];
+            const double costInRhs = *std::min_element(cLin.begin(), cLin.end()) /
+                                     *std::min_element(cRhs.begin(), cRhs.end());
             std::printf("F. one linearization of Example 4.2's beam (n = 16, free hub): %d "
-                        "evaluations, %.2f ms, %.0f right-hand sides of %.1f us (medians of 7, "
-                        "side by side; goal <= 300)\n",
-                        evaluations, 1e3 * tLin[3], costInRhs, 1e6 * tRhs[3]);
+                        "evaluations, %.2f ms, right-hand sides of %.1f us (wall, medians of 7); "
+                        "%.0f right-hand sides (smallest CPU times of 7 alternating "
+                        "repetitions; goal <= 300)\n",
+                        evaluations, 1e3 * tLin[3], 1e6 * tRhs[3], costInRhs);
             doc["cost"]["linearization_evaluations"] = evaluations;
             doc["cost"]["linearization_wall_s"] = jsonNum(tLin[3]);
             doc["cost"]["rhs_wall_s"] = jsonNum(tRhs[3]);
@@ -495,12 +514,13 @@ int main(int argc, char** argv) {
             const double simAccuracy = cl.full ? 1e-9 : 1e-8;
             const int maxPeriods = cl.full ? 64 : 16;
             auto t0 = std::chrono::steady_clock::now();
+            const double linCpu0 = threadCpuSeconds();
             double fLin = 0;
             {
                 SpinningBeam sb(ex.section, oc, 3.473, 0.121);
                 fLin = sb.analyze().modes()[0].dampedFrequency;
             }
-            const double linWall = seconds(t0);
+            const double linWall = seconds(t0), linCpu = threadCpuSeconds() - linCpu0;
             SpinningBeam sb(ex.section, oc, 3.473, 0.121);
             SimTK::State s0 = sb.system.realizeTopology();
             sb.beam->setQ(s0, toSimTK(sb.beam->getModel().staticTipLoadShape(-0.01)));
@@ -516,15 +536,16 @@ int main(int argc, char** argv) {
             });
             integ.initialize(s0);
             const auto runStart = std::chrono::steady_clock::now();
+            const double runCpu0 = threadCpuSeconds();
             rec.run(integ, duration);
-            const double runWall = seconds(runStart);
+            const double runWall = seconds(runStart), runCpu = threadCpuSeconds() - runCpu0;
             const auto& tt = rec.getTimes();
             const auto& v = rec.getValues(0);
             std::vector<double> up;
             for (std::size_t i = 1; i < v.size(); ++i)
                 if (v[i - 1] < 0 && v[i] >= 0)
                     up.push_back(tt[i - 1] + (tt[i] - tt[i - 1]) * (-v[i - 1]) / (v[i] - v[i - 1]));
-            double simWall = runWall, simError = NAN;
+            double simWall = runWall, simCpu = runCpu, simError = NAN;
             int periodsUsed = maxPeriods;
             for (int k = 2; k <= maxPeriods && k < int(up.size()); k *= 2) {
                 const double f = 2 * M_PI * k / (up[std::size_t(k)] - up[0]);
@@ -537,25 +558,32 @@ int main(int argc, char** argv) {
                 simError = e;
                 periodsUsed = k;
                 simWall = atK;
+                simCpu = runCpu * up[std::size_t(k)] / duration;
                 if (e <= 1e-4)
                     break;
             }
-            if (!(simError <= 1e-4))
+            if (!(simError <= 1e-4)) {
                 simWall = runWall;
-            const double speedup = simWall / linWall;
+                simCpu = runCpu;
+            }
+            // The speed-up quoted is of wall times (this machine's); the goal
+            // is checked on the CPU times, which a load does not move.
+            const double speedup = simWall / linWall, cpuSpeedup = simCpu / linCpu;
             std::printf("F. first frequency (n = %d, driven at 3.473 rad/s): linearization %.8f "
                         "rad/s in %.3f s; simulation (RKM %g) to %.1e in %.2f s (%d periods): "
-                        "%.0fx%s (goal >= 100)\n",
+                        "%.0fx%s (in CPU time %.0fx; goal >= 100)\n",
                         oc.numElements, fLin, linWall, simAccuracy, simError, simWall,
-                        periodsUsed, speedup, simError <= 1e-4 ? "" : ", a lower bound");
+                        periodsUsed, speedup, simError <= 1e-4 ? "" : ", a lower bound",
+                        cpuSpeedup);
             doc["cost"]["frequency_mesh_n"] = oc.numElements;
             doc["cost"]["frequency_from_linearization_wall_s"] = jsonNum(linWall);
             doc["cost"]["frequency_from_simulation_wall_s"] = jsonNum(simWall);
             doc["cost"]["simulation_periods"] = periodsUsed;
             doc["cost"]["simulation_frequency_rel_error"] = jsonNum(simError);
             doc["cost"]["speedup_over_simulation"] = jsonNum(speedup, 4);
+            doc["cost"]["speedup_over_simulation_cpu"] = jsonNum(cpuSpeedup, 4);
             doc["cost"]["speedup_is_lower_bound"] = !(simError <= 1e-4);
-            goalsMet = goalsMet && speedup >= 100;
+            goalsMet = goalsMet && cpuSpeedup >= 100;
 
             // F3. The 50-point Campbell diagram (B) beside one Example 4.2
             // simulation at 1 % accuracy (the cheapest such row of the

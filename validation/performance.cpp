@@ -19,6 +19,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -137,8 +138,11 @@ int main(int argc, char** argv) {
         // is reported as such once it has used its budget. The quick set's
         // budget is a number of steps, so that which runs give up, where,
         // and after how many steps is the same on every machine; the wall
-        // time is only a safety net there. (The full set keeps its 600 s.)
-        const double budget = full ? 600 : 60;
+        // time is only a safety net there, wide enough that a busy machine
+        // (a run several times slower than on an idle one) never reaches it:
+        // a run stopped by it would change the figures the README checks.
+        // (The full set keeps its 600 s.)
+        const double budget = full ? 600 : 300;
         const long stepBudget = full ? 0 : 120000;
 
         // ---- 2. Speed-accuracy frontier -----------------------------------
@@ -242,8 +246,9 @@ int main(int argc, char** argv) {
                 add("rfe_m" + std::to_string(m), r,
                     {{"model", "rfe_chain"}, {"n", std::to_string(m)}});
                 // The peer's accurate runs are what the equal-accuracy claims
-                // rest on: they get the time they need (m = 16 takes ~20 s).
-                jobs.back().run.maxWallSeconds = full ? 600 : 40;
+                // rest on: they get the time they need (m = 16 takes ~20 s on
+                // an idle machine, several times that on a busy one).
+                jobs.back().run.maxWallSeconds = full ? 600 : 300;
             }
         }
 
@@ -548,18 +553,27 @@ int main(int argc, char** argv) {
         // Example 4.2 modal k = 1 (20 s, 2000 samples) at the frontier row's
         // accuracy 1e-6 and at 1e-4, and the cheapest frontier row within 1 %
         // RMS of the amplitude, each alone on this thread after the pool,
-        // alternating the two routes: medians of 7.
+        // alternating the two routes 7 times: the wall times are medians (this
+        // machine's, as loaded as it was), the ratio is of the two routes'
+        // smallest CPU times (this thread's own), which a load on the machine
+        // hardly moves: the alternation puts both routes in the same stretch
+        // of the run and the minimum keeps the least disturbed run of each.
         auto median = [](std::vector<double> v) {
             std::sort(v.begin(), v.end());
             return v[v.size() / 2];
         };
+        auto threadCpuSeconds = [] {
+            timespec ts{};
+            clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+            return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+        };
         struct SideBySide {
             std::string what;
-            double recorder = NAN, stepTo = NAN;
+            double recorder = NAN, stepTo = NAN, recorderCpu = NAN, stepToCpu = NAN;
             long recorderSteps = 0, stepToSteps = 0;
         };
         auto sideBySide = [&](const std::string& what, const HubBeamRun& r) {
-            std::vector<double> a, b;
+            std::vector<double> a, b, ca, cb;
             SideBySide out;
             out.what = what;
             for (int rep = 0; rep < 7; ++rep)
@@ -567,16 +581,20 @@ int main(int argc, char** argv) {
                     HubBeamRun x = r;
                     x.stepToEverySample = stepTo;
                     x.maxWallSeconds = std::numeric_limits<double>::infinity();
+                    const double cpu0 = threadCpuSeconds();
                     const RunResult res = simulate("histories", x);
+                    (stepTo ? cb : ca).push_back(threadCpuSeconds() - cpu0);
                     (stepTo ? b : a).push_back(res.wallSeconds);
                     (stepTo ? out.stepToSteps : out.recorderSteps) = res.steps;
                 }
             out.recorder = median(a);
             out.stepTo = median(b);
+            out.recorderCpu = *std::min_element(ca.begin(), ca.end());
+            out.stepToCpu = *std::min_element(cb.begin(), cb.end());
             std::printf("histories: %s: recorder %.4f s (%ld steps), stepTo per sample %.4f s "
-                        "(%ld steps), ratio %.3f\n",
+                        "(%ld steps), ratio of the smallest CPU times %.3f\n",
                         what.c_str(), out.recorder, out.recorderSteps, out.stepTo,
-                        out.stepToSteps, out.recorder / out.stepTo);
+                        out.stepToSteps, out.recorderCpu / out.stepToCpu);
             std::fflush(stdout);
             return out;
         };
@@ -622,8 +640,8 @@ int main(int argc, char** argv) {
                            {"integrator", "RungeKuttaMerson"}};
         js["omega1_rad_s"] = jsonNum(w1);
         Json& hist = js["histories"];
-        hist["case"] = "example4.2, 20 s, 2000 samples, each alone after the pool, medians of 7 "
-                       "alternating runs";
+        hist["case"] = "example4.2, 20 s, 2000 samples, each alone after the pool, 7 "
+                       "alternating runs: wall times their medians, CPU times their minima";
         hist["best_1pct_variant"] = plain(best1);
         Json& histRuns = hist["runs"] = Json::array();
         for (const SideBySide& h : histories)
@@ -631,7 +649,9 @@ int main(int argc, char** argv) {
                                 {"recorder_wall_s", jsonNum(h.recorder)},
                                 {"recorder_steps", h.recorderSteps},
                                 {"stepto_wall_s", jsonNum(h.stepTo)},
-                                {"stepto_steps", h.stepToSteps}});
+                                {"stepto_steps", h.stepToSteps},
+                                {"recorder_cpu_s", jsonNum(h.recorderCpu)},
+                                {"stepto_cpu_s", jsonNum(h.stepToCpu)}});
         Json& runs = js["runs"] = Json::array();
         for (std::size_t j = 0; j < jobs.size(); ++j) {
             const Job& job = jobs[j];
