@@ -102,6 +102,23 @@ if(FLEXBEAM_BUILD_VALIDATION)
                      ${CMAKE_SOURCE_DIR}/validation)
 endif()
 
+# The figures the README and the design notes check hold on a busy machine
+# (validation/test_under_load.sh): the validation steps whose figures are
+# measured from times, run by run.sh --timing-only under a load generator on
+# every core, then the check of their figures. It takes minutes (about 18 on
+# this shared 2-core machine while others built; the quick set's timed steps
+# under the load on an idle one), so it is opt-in: -DFLEXBEAM_LOAD_TEST=ON, a
+# Release build (the programs' costs), label "load", alone on the machine
+# since it loads every core. Without ctest: validation/test_under_load.sh.
+option(FLEXBEAM_LOAD_TEST "ctest runs the validation's figure check under an artificial load" OFF)
+if(FLEXBEAM_LOAD_TEST AND FLEXBEAM_BUILD_VALIDATION AND CMAKE_BUILD_TYPE STREQUAL "Release")
+    add_test(NAME Validation.CheckedFiguresHoldUnderLoad
+             COMMAND bash ${CMAKE_SOURCE_DIR}/validation/test_under_load.sh --load-seconds 1500
+                     --timing-only --no-build --build ${CMAKE_BINARY_DIR})
+    set_tests_properties(Validation.CheckedFiguresHoldUnderLoad PROPERTIES
+                         LABELS "load;validation" RUN_SERIAL TRUE TIMEOUT 1500)
+endif()
+
 # The README keeps documenting every public feature: every public type and
 # option field is named in it, every reference to a README section points to
 # a heading that exists (tests/docs/check_readme.py), and the guard can fail.

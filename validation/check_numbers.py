@@ -29,7 +29,13 @@ would make the check depend on the machine, and is reported as a problem.
 The figure is the last number before the marker (ignoring ``*``, ``~``,
 ``≈``, ``×``, ``%``). Exits 1 listing every figure that drifted, every marker
 whose value is missing and every wall time checked with a tolerance, and 0
-otherwise. Usage: check_numbers.py OUT FILE...
+otherwise. Usage: check_numbers.py [--only PREFIX]... OUT FILE...
+
+``--only PREFIX`` (repeatable) checks only the markers whose "FILE KEY" (the
+file in OUT, a space, the key) starts with one of the prefixes, e.g.
+``--only "performance.json "`` or ``--only "summary.json floating_frames."``:
+the figures of a part of the run (``run.sh --timing-only``); the others are
+counted as skipped.
 """
 import json
 import os
@@ -75,17 +81,24 @@ def last_part(key):
 
 
 def main():
-    if len(sys.argv) < 3:
+    args, only = sys.argv[1:], []
+    while len(args) >= 2 and args[0] == "--only":
+        only.append(args[1])
+        args = args[2:]
+    if len(args) < 2:
         print(__doc__)
         return 2
-    out, files = sys.argv[1], sys.argv[2:]
-    cache, bad, machine, checked = {}, [], [], 0
+    out, files = args[0], args[1:]
+    cache, bad, machine, checked, skipped = {}, [], [], 0, 0
     for path in files:
         text = open(path, encoding="utf-8").read()
         for m in MARK.finditer(text):
             line = text.count("\n", 0, m.start()) + 1
             where = f"{os.path.basename(path)}:{line}"
             source, key, factor, is_machine, absolute, tol, pct = m.groups()
+            if only and not any(f"{source} {key}".startswith(p) for p in only):
+                skipped += 1
+                continue
             if not is_machine and WALL_KEY.search(last_part(key)):
                 bad.append(f"{where}: {source} {key} is a wall time: mark it 'machine', not "
                            f"with a tolerance (a wall time depends on the machine)")
@@ -131,7 +144,8 @@ def main():
     for b in bad:
         print("check_numbers: " + b)
     print(f"check_numbers: {checked} quoted figures checked, {len(machine)} machine-dependent "
-          f"figures reported, {len(bad)} problems")
+          f"figures reported, {len(bad)} problems"
+          + (f" ({skipped} markers outside --only skipped)" if only else ""))
     return 1 if bad else 0
 
 

@@ -23,7 +23,8 @@
 #      speed-accuracy / stability study and sweeps (threads, a local Slurm
 #      job array)                                          -> performance.md, performance.json
 # all in build/validation/ (figures/, data/ beside), and prints summaries.
-# Usage: ./validation/run.sh [--full] [--paper-only]
+# Usage: ./validation/run.sh [--full] [--paper-only] [--timing-only] [--out DIR] [--no-build]
+#                            [--build DIR]
 #   (default)     the quick set: every step and every check at quick-set
 #                 resolution (fewer meshes, variants and periods, reduced
 #                 models where they reproduce the FE figures to the printed
@@ -33,6 +34,16 @@
 #   --full        everything: n = 8 and 32 meshes, the n = 64 reference, all
 #                 integrators, 1000-period runs (about an hour)
 #   --paper-only  skips the performance study
+#   --timing-only the quick set's steps whose figures are measured from times
+#                 (the arm's floating frames against the chains, the modal
+#                 analysis's cost, the performance study) and the check of the
+#                 figures quoted from them: what validation/test_under_load.sh
+#                 runs under an artificial load
+#   --out DIR     writes the results to DIR (default build/validation)
+#   --no-build    neither installs packages nor configures and builds: runs
+#                 the programs already built (the load test in ctest)
+#   --build DIR   the build directory (default build/; with --no-build, any
+#                 Release build of flexbeam with its validation and tests)
 # Exit status: non-zero if a program fails, a check of the physics does not
 # hold (a CCM number outside its stated tolerance) or a deterministic figure
 # quoted in the README or the design notes no longer matches its run. Wall
@@ -41,22 +52,42 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 full=()
 paper_only=0
-for arg in "$@"; do
-    case "$arg" in
+timing_only=0
+no_build=0
+build="$root/build"
+out=""
+while [ $# -gt 0 ]; do
+    case "$1" in
         --full) full=(--full) ;;
         --paper-only) paper_only=1 ;;
-        *) echo "usage: $0 [--full] [--paper-only]" >&2; exit 2 ;;
+        --timing-only) timing_only=1 ;;
+        --no-build) no_build=1 ;;
+        --out) [ $# -ge 2 ] || { echo "$0: --out needs a directory" >&2; exit 2; }
+               out="$2"; shift ;;
+        --build) [ $# -ge 2 ] || { echo "$0: --build needs a directory" >&2; exit 2; }
+                 build="$2"; shift ;;
+        *) echo "usage: $0 [--full] [--paper-only] [--timing-only] [--out DIR] [--no-build]" \
+                "[--build DIR]" >&2
+           exit 2 ;;
     esac
+    shift
 done
-bash "$root/.ci/install-deps.sh"
-jobs="$(nproc 2>/dev/null || echo 2)"
-cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release
-cmake --build "$root/build" -j "$jobs" --target paper_validation links_validation floating_frames_validation \
-    beam3d_validation nonuniform_validation modal_validation loads_validation flexible_slider_crank \
-    tapered_blade \
-    bench_rhs performance sweep_demo
-out="$root/build/validation"
+if [ "$timing_only" -eq 1 ] && { [ "$paper_only" -eq 1 ] || [ "${#full[@]}" -gt 0 ]; }; then
+    echo "$0: --timing-only is a part of the quick set (no --full, no --paper-only)" >&2
+    exit 2
+fi
+if [ "$no_build" -eq 0 ]; then
+    bash "$root/.ci/install-deps.sh"
+    jobs="$(nproc 2>/dev/null || echo 2)"
+    cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release
+    cmake --build "$build" -j "$jobs" --target paper_validation links_validation \
+        floating_frames_validation beam3d_validation nonuniform_validation modal_validation \
+        loads_validation flexible_slider_crank tapered_blade bench_rhs performance sweep_demo
+fi
+build="$(cd "$build" && pwd)"
+[ -n "$out" ] || out="$build/validation"
 mkdir -p "$out"
+out="$(cd "$out" && pwd)"
 # Debian's interpreter: python3-matplotlib installs for /usr/bin/python3, which may
 # not be the first python3 on PATH.
 py=/usr/bin/python3
@@ -95,7 +126,7 @@ begin() { # begin INDEX TITLE
 # failed) stops it.
 checked() {
     local rc=0
-    "$root/build/validation/$1" --out "$out" "${full[@]}" || rc=$?
+    "$build/validation/$1" --out "$out" "${full[@]}" || rc=$?
     if [ "$rc" -ge 2 ]; then
         echo "validation: $1 failed (exit $rc)" >&2
         exit "$rc"
@@ -105,52 +136,67 @@ checked() {
 }
 
 status=0
-begin 0 "paper validation (Examples 4.1 and 4.2)"
-checked paper_validation
-"$py" "$root/validation/make_figures.py" "$out"
+if [ "$timing_only" -eq 0 ]; then
+    begin 0 "paper validation (Examples 4.1 and 4.2)"
+    checked paper_validation
+    "$py" "$root/validation/make_figures.py" "$out"
+fi
 
 begin 1 "flexible links and floating frames (arm vs rigid-finite-element chains, elastica, slider-crank)"
 mkdir -p "$out/data"
-"$root/build/examples/flexible_slider_crank" --csv "$out/data/slider_crank.csv" > "$out/slider_crank.txt"
-tail -n 2 "$out/slider_crank.txt"
-"$root/build/validation/links_validation" --out "$out" "${full[@]}"
-"$py" "$root/validation/make_links.py" "$out"
+if [ "$timing_only" -eq 0 ]; then
+    "$build/examples/flexible_slider_crank" --csv "$out/data/slider_crank.csv" > "$out/slider_crank.txt"
+    tail -n 2 "$out/slider_crank.txt"
+fi
+"$build/validation/links_validation" --out "$out" "${full[@]}"
+[ "$timing_only" -eq 0 ] && "$py" "$root/validation/make_links.py" "$out"
 checked floating_frames_validation
 "$py" "$root/validation/make_floating_frames.py" "$out"
 
 begin 2 "3-D beams, non-uniform sections, modal analysis (rotating cantilever vs Wright et al., propeller moment, droop; stepped and tapered beams; Campbell diagrams, free hub, arm vs chain)"
-checked beam3d_validation
-"$py" "$root/validation/make_beam3d.py" "$out"
+if [ "$timing_only" -eq 0 ]; then
+    checked beam3d_validation
+    "$py" "$root/validation/make_beam3d.py" "$out"
+fi
 checked modal_validation
 "$py" "$root/validation/make_modal.py" "$out"
-checked nonuniform_validation
-"$py" "$root/validation/make_nonuniform.py" "$out"
-"$root/build/examples/tapered_blade" --csv "$out/data/tapered_blade.csv" > "$out/tapered_blade.txt"
-tail -n 3 "$out/tapered_blade.txt"
+if [ "$timing_only" -eq 0 ]; then
+    checked nonuniform_validation
+    "$py" "$root/validation/make_nonuniform.py" "$out"
+    "$build/examples/tapered_blade" --csv "$out/data/tapered_blade.csv" > "$out/tapered_blade.txt"
+    tail -n 3 "$out/tapered_blade.txt"
 
-begin 3 "loads along the beam (root moment, hub reaction, convergence, cost)"
-checked loads_validation
-"$py" "$root/validation/make_loads.py" "$out"
+    begin 3 "loads along the beam (root moment, hub reaction, convergence, cost)"
+    checked loads_validation
+    "$py" "$root/validation/make_loads.py" "$out"
+fi
 
 if [ "$paper_only" -eq 0 ]; then
     begin 4 "performance study (cost per right-hand side, speed-accuracy frontier, extremes)"
+    # The ratios the README checks come from bench_rhs's Paired benchmarks
+    # (their own blocks, CPU time and rounds: a load cannot move them); the
+    # other benchmarks' times are this machine's.
     if [ "$set_name" = quick ]; then min_time=0.05; else min_time=0.2; fi
-    "$root/build/validation/bench_rhs" --benchmark_min_time="$min_time" \
+    "$build/validation/bench_rhs" --benchmark_min_time="$min_time" \
         --benchmark_out="$out/bench_rhs.json" --benchmark_out_format=json
-    "$root/build/validation/performance" --out "$out" "${full[@]}"
-    bash "$root/validation/slurm/measure_sweeps.sh" "$root" "$out"
+    "$build/validation/performance" --out "$out" "${full[@]}"
+    bash "$root/validation/slurm/measure_sweeps.sh" "$root" "$out" "$build"
     "$py" "$root/validation/make_performance.py" "$out"
 fi
 took[$current]=$((SECONDS - step_start))
 # The figures the README and the design notes quote from this run's
 # performance.json and summary.json (marked <!-- check ... -->) must still
 # hold: they are quick-set figures, so only the quick set checks them.
+# --timing-only checks the figures of the steps it ran.
+only=()
+[ "$timing_only" -eq 1 ] && only=(--only "summary.json floating_frames." --only "summary.json statics."
+                                  --only "summary.json modal_analysis." --only "performance.json ")
 if [ "$paper_only" -eq 0 ] && [ "$set_name" = quick ]; then
-    "$py" "$root/validation/check_numbers.py" "$out" "$root/README.md" "$root/source/DESIGN.md" ||
-        status=1
+    "$py" "$root/validation/check_numbers.py" "${only[@]}" "$out" "$root/README.md" \
+        "$root/source/DESIGN.md" || status=1
 fi
 # The estimates of the next run: only a run of every step can give them.
-[ "$paper_only" -eq 0 ] && echo "${took[*]}" > "$timing"
+[ "$paper_only" -eq 0 ] && [ "$timing_only" -eq 0 ] && echo "${took[*]}" > "$timing"
 echo "validation: $set_name set done in $((SECONDS - start_all)) s (steps: ${took[*]} s)"
 echo "validation: report at $out/report.md, performance at $out/performance.md"
 exit "$status"

@@ -59,5 +59,19 @@ for pattern in "bad.md:1: quotes 0.06 for performance.json histories.recorder_ov
                "bad.md:5: performance.json frontier[variant=n4,case=b].wall_s is a wall time: mark it 'machine'"; do
     grep -qF "$pattern" "$dir/bad.log" || { echo "FAIL: missing '$pattern'"; cat "$dir/bad.log"; fail=1; }
 done
+# --only checks the markers of a part of the run: the drifted figure under
+# the prefix fails, the ones outside it (a missing file among them) are skipped.
+if /usr/bin/python3 "$checker" --only "performance.json histories." "$dir" "$dir/bad.md" \
+        > "$dir/only.log"; then
+    echo "FAIL: --only passed a drifted figure under its prefix"; cat "$dir/only.log"; fail=1
+fi
+grep -qF "1 quoted figures checked, 0 machine-dependent figures reported, 2 problems (3 markers outside --only skipped)" \
+    "$dir/only.log" || { echo "FAIL: only.log"; cat "$dir/only.log"; fail=1; }
+if ! /usr/bin/python3 "$checker" --only "performance.json frontier" --only "performance.json rhs." \
+        "$dir" "$dir/good.md" > "$dir/only_good.log"; then
+    echo "FAIL: --only rejected figures within their tolerance"; cat "$dir/only_good.log"; fail=1
+fi
+grep -qF "3 quoted figures checked, 0 machine-dependent figures reported, 0 problems (1 markers outside --only skipped)" \
+    "$dir/only_good.log" || { echo "FAIL: only_good.log"; cat "$dir/only_good.log"; fail=1; }
 [ "$fail" -eq 0 ] && echo "check_numbers self-test passed"
 exit "$fail"

@@ -4,11 +4,12 @@
 # side, and the same sweep as a job array of 2 shards plus a merge job on a
 # single-node Slurm cluster started here (skipped, with the reason, where
 # Slurm cannot start). Writes OUT/sweep_threads1.json, sweep_threads2.json,
-# sweep_slurm.json. Usage: measure_sweeps.sh ROOT OUT
+# sweep_slurm.json. Usage: measure_sweeps.sh ROOT OUT [BUILD] (BUILD: the
+# build directory, default ROOT/build)
 set -u
 root=$1
 out=$2
-demo="$root/build/tests/sweep_demo"
+demo="${3:-$root/build}/tests/sweep_demo"
 [ -x "$demo" ] || { echo "measure_sweeps: $demo is missing (built with the tests)"; exit 0; }
 cases=32
 # Alternate the two thread counts; keep the faster of two runs of each.
