@@ -14,8 +14,12 @@ optional factor (``*1000`` for ms from s) and what kind of figure it is:
 
 - a tolerance, relative (``25%``) or absolute (``abs 0.002``): a figure the
   run must reproduce -- an error, an order, a step count, a converged value
-  (round-off tolerance), or a ratio measured side by side in one run (its
-  run-to-run noise). A figure outside its tolerance is a problem.
+  (round-off tolerance), or a ratio of costs measured so that a load on the
+  machine cannot move it (bench_rhs's Paired benchmarks: alternating blocks,
+  CPU time, the median of the per-round ratios; or the smallest CPU times of
+  alternating runs), whose tolerance is that measurement's spread, not the
+  machine's. Nothing checked may be chosen by a wall time (a run quoted
+  because it was the fastest). A figure outside its tolerance is a problem.
 - ``machine``: a property of the machine that measured it -- an absolute
   wall time, or a speed-up over threads, which depends on the cores and on
   what else the machine runs. It is printed beside this run's value, with
