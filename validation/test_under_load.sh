@@ -25,7 +25,8 @@
 #       references of the performance study are taken from the build's
 #       validation/cache when it holds them (deterministic results keyed by
 #       their inputs and the build). 2026-12-22, the 2-core machine of the
-#       README also building for two others: 1073 s, exit 0.
+#       README also building for two others (load average 7-8 before the
+#       generators): 880 s, exit 0.
 set -uo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 keep=0
