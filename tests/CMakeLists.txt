@@ -105,7 +105,7 @@ endif()
 # The figures the README and the design notes check hold on a busy machine
 # (validation/test_under_load.sh): the validation steps whose figures are
 # measured from times, run by run.sh --timing-only under a load generator on
-# every core, then the check of their figures. It takes minutes (about 18 on
+# every core, then the check of their figures. It takes minutes (15-18 on
 # this shared 2-core machine while others built; the quick set's timed steps
 # under the load on an idle one), so it is opt-in: -DFLEXBEAM_LOAD_TEST=ON, a
 # Release build (the programs' costs), label "load", alone on the machine
