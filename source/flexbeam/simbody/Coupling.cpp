@@ -178,6 +178,49 @@ void solveSpdInPlace(Eigen::MatrixXd& A, Eigen::MatrixXd& B) {
     }
 }
 
+// Power-of-two row scales r and column scales c that equilibrate A (as
+// LAPACK's dgeequb): every row of diag(r) A, then every column of
+// diag(r) A diag(c), has its largest magnitude in [1, 2); zero rows and
+// columns keep the scale 1. The coupled system mixes units (the
+// accelerations of bodies and of sections, attachment and junction
+// wrenches, rows of compliances and of inverse inertias): for a beam in
+// one-element floating frames carrying a light body its entries span 1e-6
+// to 1e10 and its 2-norm condition number is 5.6e15, while the equilibrated
+// matrix's is 2.5e2 (DESIGN.md, "The coupled solve's scaling"). Powers of two
+// scale exactly: no rounding is added.
+void equilibrate(const Eigen::MatrixXd& A, Eigen::VectorXd& r, Eigen::VectorXd& c) {
+    const int n = int(A.rows());
+    r.setOnes(n);
+    c.setOnes(n);
+    auto scaleOf = [](double m) { // 2^(1 - e) for m = f 2^e, f in [0.5, 1): m 2^(1 - e) in [1, 2)
+        int e = 0;
+        std::frexp(m, &e);
+        return std::ldexp(1.0, 1 - e);
+    };
+    for (int i = 0; i < n; ++i) {
+        const double m = A.row(i).cwiseAbs().maxCoeff();
+        if (m > 0 && std::isfinite(m))
+            r[i] = scaleOf(m);
+    }
+    for (int j = 0; j < n; ++j) {
+        double m = 0;
+        for (int i = 0; i < n; ++i)
+            m = std::max(m, std::abs(A(i, j)) * r[i]);
+        if (m > 0 && std::isfinite(m))
+            c[j] = scaleOf(m);
+    }
+}
+
+// W = diag(r) A diag(c), W resized (allocating only when A grows).
+void scaledCopy(const Eigen::MatrixXd& A, const Eigen::VectorXd& r, const Eigen::VectorXd& c,
+                Eigen::MatrixXd& W) {
+    const int n = int(A.rows());
+    W.resize(n, n);
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i)
+            W(i, j) = r[i] * A(i, j) * c[j];
+}
+
 // The minimum-norm solution of a rank-deficient (consistent) system: a force
 // that both a user constraint and an attachment could carry is not split
 // arbitrarily, as Simbody's own constraint solve does not either.
@@ -252,7 +295,23 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
             nLambda += 6;
         }
     }
-    const int N = 6 * T + nLambda;
+    // A child beam's root acceleration is an unknown of its own (six more,
+    // below the wrenches), tied to its parent's section by six rows: every
+    // row block of the system then holds one beam's local operators. Written
+    // as the parents' affine functions instead (A_F = P A_Fp + C W, nested),
+    // a chain of k pieces multiplies k transmissions P, and a one-element
+    // piece's |P| is about 2: entries of 2^k and as large an amplification
+    // of the solve's round-off (DESIGN.md, "The coupled solve's scaling").
+    std::vector<int>& rootAt = ws.rootAt;
+    rootAt.assign(std::size_t(nb), -1);
+    int nRoot = 0;
+    for (int b = 0; b < nb; ++b)
+        if (beams_[b].parent >= 0) {
+            rootAt[b] = 6 * T + nLambda + nRoot;
+            nRoot += 6;
+        }
+    const int nRows = nLambda + nRoot; // rows below the touched bodies'
+    const int N = 6 * T + nRows;
     // Port directions of beam b's port m.
     auto directions = [&](int b, int m) {
         const std::vector<CarriedRecord>& carried = beams_[b].carried;
@@ -265,8 +324,8 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
     Eigen::VectorXd& gatt = ws.gatt;
     Fc.setZero(6 * T);
     L.setZero(6 * T, N);
-    Gatt.setZero(nLambda, N);
-    gatt.setZero(nLambda);
+    Gatt.setZero(nRows, N);
+    gatt.setZero(nRows);
     // The damping shares (BeamDynamics::Share): the beams' damping forces
     // alone, solved apart from the rest so that their small, linear effect is
     // not rounded with the large static loads (an implicit integrator's
@@ -274,7 +333,7 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
     Eigen::VectorXd& Fcd = ws.Fcd;
     Eigen::VectorXd& gattd = ws.gattd;
     Fcd.setZero(6 * T);
-    gattd.setZero(nLambda);
+    gattd.setZero(nRows);
     bool damped = false; // any beam with a damping share
     std::vector<RootKinematics>& kin = ws.kinematics;
     kin.resize(nb);
@@ -328,10 +387,17 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
                     pc.dynamics.C.block<6, 6>(6 * j, 6 * m) * Dm;
             }
             blockRowProduct(R6, GS, ws.T6);
-            bc.G = ws.T6;
+            // The root acceleration's own unknowns a and their rows,
+            // a - R6 (P A_Fp + sum C D lambda) = R6 (a0 + P h_p).
+            const int arow = rootAt[b] - 6 * T;
+            Gatt.middleRows<6>(arow) -= ws.T6;
+            Gatt.block<6, 6>(arow, rootAt[b]) += Matrix6d::Identity();
+            gatt.segment<6>(arow) = R6 * (pc.dynamics.restA0(j) + port.P * pc.h);
+            gattd.segment<6>(arow) = R6 * (pc.dynamics.dampingA0(j) + port.P * pc.hd);
+            bc.G.middleCols<6>(rootAt[b]).setIdentity();
             Cport = R6 * pc.dynamics.C.block<6, 6>(6 * j, 6 * j) * R6.transpose();
-            bc.h = R6 * (pc.dynamics.restA0(j) + port.P * pc.h);
-            bc.hd = R6 * (pc.dynamics.dampingA0(j) + port.P * pc.hd);
+            bc.h.setZero();
+            bc.hd.setZero();
             bc.Phi.setZero();
             bc.Phi.block<3, 3>(0, 0) = bc.Phi.block<3, 3>(3, 3) = R_FG;
             bc.kappa.setZero();
@@ -510,37 +576,52 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
     S.resize(N, N);
     S.topRows(6 * T) = -PhiSys * L;
     S.topLeftCorner(6 * T, 6 * T) += Eigen::MatrixXd::Identity(6 * T, 6 * T);
-    S.bottomRows(nLambda) = Gatt;
+    S.bottomRows(nRows) = Gatt;
     Eigen::VectorXd& rhs = ws.rhs;
     rhs.resize(N);
     rhs.head(6 * T) = A0 + PhiSys * Fc;
-    rhs.tail(nLambda) = gatt;
+    rhs.tail(nRows) = gatt;
     // The damping share's right-hand side (zero, and not solved, when no
     // beam is damped).
     Eigen::VectorXd& rhsd = ws.rhsd;
     rhsd.resize(N);
     if (damped) {
         rhsd.head(6 * T).noalias() = PhiSys * Fcd;
-        rhsd.tail(nLambda) = gattd;
+        rhsd.tail(nRows) = gattd;
     }
+    // Solved equilibrated: diag(r) S diag(c) y' = diag(r) rhs, y = diag(c) y'
+    // (equilibrate() above). Unscaled, the pivot test and the rank-deficient
+    // solve's threshold, both relative to S's largest entry, took genuine
+    // directions of a split beam carrying a light body for null ones: its
+    // accelerations were wrong and its rest unstable.
+    Eigen::VectorXd& rs = ws.rowScale;
+    Eigen::VectorXd& cs = ws.colScale;
+    equilibrate(S, rs, cs);
     Eigen::VectorXd& y = ws.y;
     Eigen::VectorXd& yd = ws.yd;
-    y = rhs;
+    y = rs.cwiseProduct(rhs);
     yd.setZero(N);
     if (damped)
-        yd = rhsd;
-    if (hasEnabledConstraints(s)) {
-        y = solveRankDeficient(S, rhs);
-        if (damped)
-            yd = solveRankDeficient(S, rhsd);
-    } else {
-        ws.work = S;
-        if (!solveInPlace(ws.work, y, damped ? &yd : nullptr)) {
-            y = solveRankDeficient(S, rhs);
+        yd = rs.cwiseProduct(rhsd);
+    bool solved = false;
+    if (!hasEnabledConstraints(s)) {
+        scaledCopy(S, rs, cs, ws.work);
+        solved = solveInPlace(ws.work, y, damped ? &yd : nullptr);
+        if (!solved) { // A, y and yd unusable: start again
+            y = rs.cwiseProduct(rhs);
             if (damped)
-                yd = solveRankDeficient(S, rhsd);
+                yd = rs.cwiseProduct(rhsd);
         }
     }
+    if (!solved) {
+        scaledCopy(S, rs, cs, ws.work);
+        y = solveRankDeficient(ws.work, y);
+        if (damped)
+            yd = solveRankDeficient(ws.work, yd);
+    }
+    y.array() *= cs.array();
+    if (damped)
+        yd.array() *= cs.array();
     Eigen::VectorXd& F = ws.F;
     F.noalias() = L * y;
     F += Fc;
@@ -565,6 +646,10 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
     for (int b = 0; b < nb; ++b) {
         const int np = int(cache.beams[b].dynamics.ports.size());
         BeamCache& bc = cache.beams[b];
+        if (rootAt[b] >= 0) {
+            bc.rootRest = y.segment<6>(rootAt[b]);
+            bc.rootDamping = yd.segment<6>(rootAt[b]);
+        }
         bc.portWrench.resize(np);
         bc.restWrench.resize(np);
         bc.dampingWrench.resize(np);
@@ -620,12 +705,21 @@ void BeamSubsystem::Guts::rootAccelerationShares(const State& s, int b, Vector6d
         damping.setZero();
         return;
     }
+    // A child's: its parent's section acceleration, from the parent's root
+    // acceleration as the coupled solve found it (a hub beam's: from
+    // Simbody's hub acceleration) and the solved port wrenches. One
+    // transmission P, not the product of every ancestor's (each multiplies
+    // the round-off by about 2 for one-element pieces); and not the solved
+    // unknowns of the child's own root, which for two-element pieces left
+    // the static solve a residual of 1e-3 of the loads (DESIGN.md, "The
+    // coupled solve's scaling").
     const BeamCache& pc = cache.beams[p];
     const BeamDynamics& pd = pc.dynamics;
     const int j = portInParent(b);
     const PortDynamics& port = pd.ports[j];
-    Vector6d Ar, Ad;
-    rootAccelerationShares(s, p, Ar, Ad);
+    Vector6d Ar = pc.rootRest, Ad = pc.rootDamping;
+    if (beams_[p].parent < 0)
+        rootAccelerationShares(s, p, Ar, Ad);
     Vector6d Sr = pd.restA0(j) + port.P * Ar;
     Vector6d Sd = pd.dampingA0(j) + port.P * Ad;
     for (std::size_t m = 0; m < pc.restWrench.size(); ++m) {

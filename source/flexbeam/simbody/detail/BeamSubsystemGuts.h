@@ -101,6 +101,11 @@ public:
         /** The damping share of h (BeamDynamics::Share): A_F = G y + h + hd,
         with the damping's unknowns solved apart. */
         Vector6d hd = Vector6d::Zero();
+        /** A child beam: its root acceleration as the coupled solve found
+        it (an unknown of its own, tied to the parent's section by one row
+        block), in the two shares; Stage::Acceleration derives the
+        child's own children's root accelerations from it. */
+        Vector6d rootRest = Vector6d::Zero(), rootDamping = Vector6d::Zero();
         /** A child beam: the largest eigenvalue of the inertia its massless
         root frame was given to keep the junction solvable (0 when the
         child's second-order articulated inertia is positive
@@ -117,12 +122,16 @@ public:
         Workspace(const Workspace&) {}
         Workspace& operator=(const Workspace&) { return *this; }
         std::vector<std::vector<int>> lambdaAt;
+        std::vector<int> rootAt; // a child beam's root-acceleration unknowns, -1 for hub beams
         std::vector<RootKinematics> kinematics;
         Eigen::Matrix<double, 6, Eigen::Dynamic> Q, GS, T6;
         Eigen::VectorXd Fc, gatt, A0, rhs, y, F;
         /** The damping share of Fc, gatt, rhs and y (BeamDynamics::Share). */
         Eigen::VectorXd Fcd, gattd, rhsd, yd, Fd;
         Eigen::MatrixXd L, Gatt, PhiSys, Je, MinvJt, Me, S, work;
+        /** The coupled solve's power-of-two row and column scales
+        (equilibrate() in Coupling.cpp). */
+        Eigen::VectorXd rowScale, colScale;
         SimTK::Vector udot;
         SimTK::Vector_<SimTK::SpatialVec> A_GB;
         SimTK::Matrix_<SimTK::SpatialVec> Jsys;
