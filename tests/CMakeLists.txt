@@ -46,6 +46,7 @@ flexbeam_test(test_section_table)
 flexbeam_test(test_sweep)
 flexbeam_test(test_modal_analysis)
 flexbeam_test(test_extremes)
+flexbeam_test(test_split_stability)
 flexbeam_test(test_allocations) # replaces malloc to count: its own executable
 # The two-link arm as a rigid-finite-element chain (validation/RigidFiniteElements.h).
 target_include_directories(test_modal_analysis PRIVATE ${CMAKE_SOURCE_DIR}/validation)
