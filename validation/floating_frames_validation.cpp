@@ -10,7 +10,8 @@
 // q = rho g L^3 / EI = 3, 10, 30, against tests/reference/HeavyElastica.h)
 // and the tip-loaded elastica (PL^2/EI = 0.25 ... 10), k = 1 ... 16 frames,
 // by the continuation solve: converged or not, errors, continuation steps,
-// Newton iterations, wall times.
+// Newton iterations, wall times; and the tip load with one element per
+// piece, n = k = 24 and 32 ("tip_load_one_element_per_piece").
 //
 // Writes OUT/floating_frames.json for make_floating_frames.py.
 // Usage: floating_frames_validation [--out DIR]
@@ -154,7 +155,27 @@ int main(int argc, char** argv) {
                        e.solution, wall, error);
             }
         }
-        j["statics"] = {{"heavy_elastica", heavy}, {"tip_load", tipLoad}};
+        // One element per piece (n = k; DESIGN.md, "The coupled solve's
+        // scaling"): 1-2.5 s a solve at k = 32.
+        Json oneElement = Json::array();
+        int oneElementFailed = 0;
+        for (double load : {1.0, 3.0}) {
+            const flexbeam::reference::ElasticaTip exact = flexbeam::reference::elasticaTip(load);
+            for (int k : {24, 32}) {
+                flexbeam::test::TipLoadedEquilibrium e;
+                double wall = 0;
+                const std::string error = attempt(
+                    [&] { e = flexbeam::test::solveTipLoadedCantilever(load, k, k); }, wall);
+                record(oneElement, "n = k", load, k, error.empty(), e.deflection,
+                       exact.deflection, e.solution, wall, error);
+                oneElementFailed += error.empty() ? 0 : 1;
+            }
+        }
+        std::printf("  one element per piece (n = k): %d of %d solves failed\n",
+                    oneElementFailed, int(oneElement.size()));
+        j["statics"] = {{"heavy_elastica", heavy},
+                        {"tip_load", tipLoad},
+                        {"tip_load_one_element_per_piece", oneElement}};
         flexbeam::validation::writeJson(std::filesystem::path(out) / "floating_frames.json", j);
         return 0;
     } catch (const std::exception& e) {
