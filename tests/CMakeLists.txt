@@ -50,6 +50,7 @@ flexbeam_test(test_stages)
 # Every ```cpp block of the README, compiled and run (tests/docs/check_snippets.py
 # ties each block to its region of this file).
 flexbeam_test(test_readme_snippets)
+flexbeam_test(test_split_stability)
 flexbeam_test(test_allocations) # replaces malloc to count: its own executable
 # The two-link arm as a rigid-finite-element chain (validation/RigidFiniteElements.h).
 target_include_directories(test_modal_analysis PRIVATE ${CMAKE_SOURCE_DIR}/validation)
