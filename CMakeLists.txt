@@ -12,6 +12,20 @@ option(FLEXBEAM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(FLEXBEAM_BUILD_VALIDATION "Build the validation programs" ON)
 option(FLEXBEAM_BUILD_EXAMPLES "Build the examples" ON)
 
+# AddressSanitizer and UndefinedBehaviorSanitizer over every target (the
+# libraries, tests, examples, validation): `tests/sanitize.sh` configures
+# build-asan with this option and runs the whole suite. A UB finding aborts
+# the program (-fno-sanitize-recover), so it fails its test. Tests that cannot
+# run sanitized are left out by tests/CMakeLists.txt, each with its reason.
+option(FLEXBEAM_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
+if(FLEXBEAM_SANITIZE)
+    set(FLEXBEAM_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined
+        -fno-omit-frame-pointer)
+    add_compile_options(${FLEXBEAM_SANITIZE_FLAGS} -g)
+    add_link_options(${FLEXBEAM_SANITIZE_FLAGS})
+    message(STATUS "flexbeam: FLEXBEAM_SANITIZE=ON: every target built with ${FLEXBEAM_SANITIZE_FLAGS}")
+endif()
+
 find_package(Simbody REQUIRED CONFIG)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # JSON files (sweep results and shards, the validation's outputs): nlohmann-json,

@@ -46,7 +46,16 @@ flexbeam_test(test_section_table)
 flexbeam_test(test_sweep)
 flexbeam_test(test_modal_analysis)
 flexbeam_test(test_extremes)
-flexbeam_test(test_allocations) # replaces malloc to count: its own executable
+if(FLEXBEAM_SANITIZE)
+    # AddressSanitizer intercepts malloc itself; the counter's malloc (which
+    # forwards to __libc_malloc) would bypass it and break the link, and the
+    # sanitizer's own allocations would be counted. The counts are a property
+    # of the unsanitized build; the normal suite checks them.
+    message(STATUS "flexbeam: FLEXBEAM_SANITIZE=ON: test_allocations left out "
+                   "(it replaces malloc, which AddressSanitizer owns)")
+else()
+    flexbeam_test(test_allocations) # replaces malloc to count: its own executable
+endif()
 # The two-link arm as a rigid-finite-element chain (validation/RigidFiniteElements.h).
 target_include_directories(test_modal_analysis PRIVATE ${CMAKE_SOURCE_DIR}/validation)
 
@@ -63,10 +72,17 @@ add_test(NAME Sweep.SlurmJobArrayOnALocalClusterMergesToTheUnshardedRun
 set_tests_properties(Sweep.SlurmJobArrayOnALocalClusterMergesToTheUnshardedRun PROPERTIES
                      SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
 
-# The exported CMake package works for a downstream Release build.
+# The exported CMake package works for a downstream Release build. Under
+# FLEXBEAM_SANITIZE the installed libraries are sanitized and an unsanitized
+# program cannot link them (the sanitizer runtimes come with the program), so
+# the consumer is built with the same sanitizer flags.
+set(flexbeam_consumer_flags "")
+if(FLEXBEAM_SANITIZE)
+    string(REPLACE ";" " " flexbeam_consumer_flags "${FLEXBEAM_SANITIZE_FLAGS}")
+endif()
 add_test(NAME InstalledPackage.ConsumerBuildsAndRunsInRelease
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check.sh ${CMAKE_BINARY_DIR}
-                 ${CMAKE_CURRENT_SOURCE_DIR}/consumer)
+                 ${CMAKE_CURRENT_SOURCE_DIR}/consumer "${flexbeam_consumer_flags}")
 set_tests_properties(InstalledPackage.ConsumerBuildsAndRunsInRelease PROPERTIES TIMEOUT 600)
 
 # The Visualizer opens and draws the beams: an example under Xvfb, screenshots
