@@ -15,7 +15,10 @@ if command -v ccache > /dev/null; then
     launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 fi
 # The validation programs are not tests (ctest runs none of them): left out.
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DFLEXBEAM_SANITIZE=ON \
+# -O1: instrumented -O3 code takes about twice as long to compile, and the
+# sanitizers' checks are the same.
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DFLEXBEAM_SANITIZE=ON \
       -DFLEXBEAM_BUILD_VALIDATION=OFF "${launcher[@]}"
 # halt_on_error: the first report ends the program (and fails the test);
 # detect_leaks: LeakSanitizer at exit. The same options hold for the test
