@@ -128,8 +128,12 @@ struct SweepResults {
     message. */
     void writeCsv(const std::string& path) const;
     /** Reads what writeJson() wrote; throws std::runtime_error naming the
-    file and what is wrong. */
+    file, the line (and column, for text that is not JSON) and what was
+    expected. */
     static SweepResults readJson(const std::string& path);
+    /** As readJson(), from the text @p json; @p name stands for the file in
+    messages. */
+    static SweepResults parseJson(const std::string& json, const std::string& name);
 };
 
 /** A list of cases and the means to run them. */

@@ -4,11 +4,16 @@
 
 #include "flexbeam/runs/Sweep.h"
 
+#include "flexbeam/model/detail/Format.h"
+
 #include <nlohmann/json.hpp>
+
+#include <algorithm>
 
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <memory>
@@ -52,22 +57,238 @@ Json number(double v) {
     throw std::runtime_error("flexbeam: sweep results " + file + ": " + what);
 }
 
-const Json& field(const Json& object, const std::string& key, const std::string& file) {
+// Reads a JSON text through nlohmann-json's SAX interface into a document and
+// notes where every object field and array element begins (its line), so that
+// a reader's message can name the line of what it refuses. The parser reads
+// the text through a CountingIterator; a key's event comes right after its
+// closing quote and an object's or array's right after its bracket, so the
+// bytes read so far end on the line of the key or the bracket.
+class LocatingReader {
+public:
+    LocatingReader(std::string text, std::string file)
+        : text_(std::move(text)), file_(std::move(file)), read_(text_.data()) {}
+
+    /** Parses the text (throws std::runtime_error naming the file, the line
+    and column and what the parser expected). */
+    Json parse() {
+        Json doc;
+        Sax sax(*this, doc);
+        const CountingIterator first{text_.data(), &read_},
+            last{text_.data() + text_.size(), &read_};
+        Json::sax_parse(first, last, &sax);
+        return doc;
+    }
+
+    /** The line of the field or element at @p path ("records[2].values"), or of
+    the nearest enclosing one that exists. */
+    int lineOf(std::string path) const {
+        for (;;) {
+            const auto it = lines_.find(path);
+            if (it != lines_.end())
+                return it->second;
+            const auto cut = path.find_last_of(".[");
+            if (cut == std::string::npos || cut == 0)
+                return 1;
+            path.erase(cut);
+        }
+    }
+    const std::string& file() const { return file_; }
+
+    [[noreturn]] void refuse(const std::string& path, const std::string& what) const {
+        throw std::runtime_error("flexbeam: sweep results " + file_ + " line " +
+                                 std::to_string(lineOf(path)) + ": " + what);
+    }
+
+private:
+    struct CountingIterator {
+        using iterator_category = std::input_iterator_tag;
+        using value_type = char;
+        using difference_type = std::ptrdiff_t;
+        using pointer = const char*;
+        using reference = const char&;
+        const char* p;
+        const char** read; // how far the parser has read, shared
+        reference operator*() const { return *p; }
+        CountingIterator& operator++() {
+            *read = ++p;
+            return *this;
+        }
+        CountingIterator operator++(int) {
+            CountingIterator old = *this;
+            ++*this;
+            return old;
+        }
+        bool operator==(const CountingIterator& o) const { return p == o.p; }
+        bool operator!=(const CountingIterator& o) const { return p != o.p; }
+    };
+
+    // Forwards every event to nlohmann's own document builder, noting paths
+    // and lines on the way.
+    struct Sax {
+        using number_integer_t = Json::number_integer_t;
+        using number_unsigned_t = Json::number_unsigned_t;
+        using number_float_t = Json::number_float_t;
+        using string_t = Json::string_t;
+        using binary_t = Json::binary_t;
+        struct Level {
+            std::string path;
+            bool array;
+            long long next;  // an array's next element index
+            std::string key; // an object's current key
+        };
+        LocatingReader& r;
+        nlohmann::detail::json_sax_dom_parser<Json> dom;
+        std::vector<Level> levels;
+        Sax(LocatingReader& reader, Json& doc) : r(reader), dom(doc, true) {}
+
+        // The path of the value that begins now.
+        std::string here() {
+            if (levels.empty())
+                return "";
+            Level& l = levels.back();
+            if (l.array) {
+                std::string p = l.path + "[" + std::to_string(l.next++) + "]";
+                r.lines_.emplace(p, r.currentLine());
+                return p;
+            }
+            return l.path.empty() ? l.key : l.path + "." + l.key;
+        }
+        bool null() {
+            here();
+            return dom.null();
+        }
+        bool boolean(bool v) {
+            here();
+            return dom.boolean(v);
+        }
+        bool number_integer(number_integer_t v) {
+            here();
+            return dom.number_integer(v);
+        }
+        bool number_unsigned(number_unsigned_t v) {
+            here();
+            return dom.number_unsigned(v);
+        }
+        bool number_float(number_float_t v, const string_t& s) {
+            here();
+            return dom.number_float(v, s);
+        }
+        bool string(string_t& v) {
+            here();
+            return dom.string(v);
+        }
+        bool binary(binary_t& v) {
+            here();
+            return dom.binary(v);
+        }
+        // A results file nests four levels deep (the document, its records,
+        // a record, its values); far deeper nesting is refused before its
+        // paths (each as long as its depth) add up.
+        static constexpr std::size_t kMaxDepth = 64;
+        void deeper() {
+            if (levels.size() >= kMaxDepth)
+                throw std::runtime_error(
+                    "flexbeam: sweep results " + r.file_ + " line " +
+                    std::to_string(r.currentLine()) +
+                    ": not a results file: objects and " + "lists nested deeper than " +
+                    std::to_string(kMaxDepth) + " levels (expected at most 4)");
+        }
+        bool start_object(std::size_t n) {
+            deeper();
+            levels.push_back({here(), false, 0, ""});
+            return dom.start_object(n);
+        }
+        bool key(string_t& k) {
+            Level& l = levels.back();
+            l.key = k;
+            r.lines_.emplace(l.path.empty() ? k : l.path + "." + k, r.currentLine());
+            return dom.key(k);
+        }
+        bool end_object() {
+            levels.pop_back();
+            return dom.end_object();
+        }
+        bool start_array(std::size_t n) {
+            deeper();
+            levels.push_back({here(), true, 0, ""});
+            return dom.start_array(n);
+        }
+        bool end_array() {
+            levels.pop_back();
+            return dom.end_array();
+        }
+        bool parse_error(std::size_t position, const std::string& /*token*/,
+                         const nlohmann::detail::exception& e) {
+            // nlohmann's message ("syntax error while parsing value - invalid
+            // literal; last read: ...; expected ...") with the line of the byte
+            // where it stopped.
+            const std::size_t at = std::min(position, r.text_.size());
+            std::size_t line = 1, column = 1;
+            for (std::size_t i = 0; i + 1 < at; ++i) {
+                if (r.text_[i] == '\n') {
+                    ++line;
+                    column = 1;
+                } else {
+                    ++column;
+                }
+            }
+            // nlohmann's text without its "[json.exception.parse_error.101]
+            // parse error at line 1, column 2: " prefix (given here).
+            std::string what = e.what();
+            const auto tag = what.find("] ");
+            if (what.compare(0, 1, "[") == 0 && tag != std::string::npos)
+                what.erase(0, tag + 2);
+            if (what.compare(0, 14, "parse error at") == 0 &&
+                what.find(": ") != std::string::npos)
+                what.erase(0, what.find(": ") + 2);
+            throw std::runtime_error("flexbeam: sweep results " + r.file_ + " line " +
+                                     std::to_string(line) + " column " +
+                                     std::to_string(column) +
+                                     ": not a results file: expected JSON (" +
+                                     detail::quoteText(what, 200) + ")");
+        }
+    };
+
+    int currentLine() {
+        for (; counted_ < read_; ++counted_)
+            if (*counted_ == '\n')
+                ++line_;
+        return line_;
+    }
+
+    std::string text_, file_;
+    const char* read_;
+    const char* counted_ = text_.data();
+    int line_ = 1;
+    std::map<std::string, int> lines_;
+};
+
+// The field @p key of the object @p object at @p path.
+const Json& field(const LocatingReader& r, const Json& object, const std::string& path,
+                  const std::string& key) {
+    const std::string at = path.empty() ? key : path + "." + key;
     if (!object.is_object())
-        refuseFile(file, "not a results file (expected an object holding '" + key + "')");
+        r.refuse(path,
+                 "not a results file: expected " +
+                     (path.empty() ? std::string("the document") : "'" + path + "'") +
+                     " to be an object holding '" + key + "', found " +
+                     object.type_name());
     const auto it = object.find(key);
     if (it == object.end())
-        refuseFile(file, "no field '" + key + "'");
+        r.refuse(path, "no field '" + at + "'");
     return *it;
 }
 
-std::string text(const Json& v, const std::string& key, const std::string& file) {
+std::string text(const LocatingReader& r, const Json& v, const std::string& path) {
     if (!v.is_string())
-        refuseFile(file, "field '" + key + "' is not a string");
+        r.refuse(path, "field '" + detail::quoteText(path, 200) +
+                           "': expected a string, found " + v.type_name());
     return v.get<std::string>();
 }
 
-double toNumber(const Json& v, const std::string& file) {
+// A number as writeJson() writes it: a JSON number or "NaN", "Infinity",
+// "-Infinity".
+double toNumber(const LocatingReader& r, const Json& v, const std::string& path) {
     if (v.is_number())
         return v.get<double>();
     if (v.is_string()) {
@@ -78,19 +299,44 @@ double toNumber(const Json& v, const std::string& file) {
             return std::numeric_limits<double>::infinity();
         if (s == "-Infinity")
             return -std::numeric_limits<double>::infinity();
+        r.refuse(path, "field '" + detail::quoteText(path, 200) +
+                           "': expected a number (or \"NaN\", \"Infinity\", "
+                           "\"-Infinity\"), found the string '" +
+                           detail::quoteText(s) + "'");
     }
-    refuseFile(file, "a value is not a number");
+    r.refuse(path, "field '" + detail::quoteText(path, 200) +
+                       "': expected a number, found " + std::string(v.type_name()));
 }
 
-std::uint64_t fromHex(const std::string& s, const std::string& file) {
-    try {
-        std::size_t used = 0;
-        const unsigned long long v = std::stoull(s, &used, 16);
-        if (used == s.size())
-            return v;
-    } catch (const std::exception&) {
-    }
-    refuseFile(file, "digest '" + s + "' is not hexadecimal");
+// A whole number in [0, INT_MAX] (a count or a case index).
+int wholeNumber(const LocatingReader& r, const Json& v, const std::string& path) {
+    const int most = std::numeric_limits<int>::max();
+    if (v.is_number_unsigned() && v.get<std::uint64_t>() <= std::uint64_t(most))
+        return int(v.get<std::uint64_t>());
+    if (v.is_number_integer() && v.get<std::int64_t>() >= 0 &&
+        v.get<std::int64_t>() <= most)
+        return int(v.get<std::int64_t>());
+    if (v.is_number_float() && v.get<double>() >= 0 && v.get<double>() <= most &&
+        std::floor(v.get<double>()) == v.get<double>())
+        return int(v.get<double>());
+    r.refuse(path, "field '" + detail::quoteText(path, 200) +
+                       "': expected a whole number in [0, " + std::to_string(most) +
+                       "], found " +
+                       (v.is_number() ? detail::formatNumber(v.get<double>(), 17)
+                                      : std::string(v.type_name())));
+}
+
+// A digest as writeJson() writes it: hexadecimal digits, at most 16.
+std::uint64_t fromHex(const LocatingReader& r, const std::string& s,
+                      const std::string& path) {
+    const bool hexDigits =
+        !s.empty() && s.size() <= 16 &&
+        s.find_first_not_of("0123456789abcdefABCDEF") == std::string::npos;
+    if (!hexDigits)
+        r.refuse(path, "field '" + detail::quoteText(path, 200) + "': digest '" +
+                           detail::quoteText(s) +
+                           "' is not hexadecimal (expected 1 to 16 hexadecimal digits)");
+    return std::stoull(s, nullptr, 16);
 }
 
 } // namespace
@@ -192,55 +438,78 @@ void SweepResults::writeCsv(const std::string& path) const {
 }
 
 SweepResults SweepResults::readJson(const std::string& path) {
-    std::ifstream in(path);
+    std::ifstream in(path, std::ios::binary);
     if (!in)
         refuseFile(path, "cannot open the file");
-    Json doc;
-    try {
-        doc = Json::parse(in);
-    } catch (const Json::parse_error& e) {
-        refuseFile(path, std::string("not a results file (") + e.what() + ")");
-    }
+    std::string all{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    if (in.bad())
+        refuseFile(path, "the file could not be read");
+    return parseJson(all, path);
+}
+
+SweepResults SweepResults::parseJson(const std::string& json, const std::string& name) {
+    LocatingReader r(json, name);
+    const Json doc = r.parse();
     if (!doc.is_object())
-        refuseFile(path, "not a JSON object");
-    SweepResults r;
-    r.sweep = text(field(doc, "sweep", path), "sweep", path);
-    r.caseDigest = fromHex(text(field(doc, "case_digest", path), "case_digest", path), path);
-    r.programDigest =
-        fromHex(text(field(doc, "program_digest", path), "program_digest", path), path);
-    r.totalCases = int(toNumber(field(doc, "total_cases", path), path));
-    r.shard = SweepShard::parse(text(field(doc, "shard", path), "shard", path));
-    r.mergedShards = int(toNumber(field(doc, "merged_shards", path), path));
-    r.wallSeconds = toNumber(field(doc, "wall_s", path), path);
-    const Json& records = field(doc, "records", path);
-    if (!records.is_array())
-        refuseFile(path, "field 'records' is not a list");
-    for (const Json& j : records) {
-        SweepRecord rec;
-        rec.index = int(toNumber(field(j, "index", path), path));
-        rec.input.name = text(field(j, "name", path), "name", path);
-        const Json& inputs = field(j, "inputs", path);
-        if (!inputs.is_object())
-            refuseFile(path, "field 'inputs' is not an object");
-        for (const auto& [k, v] : inputs.items())
-            rec.input.inputs.emplace_back(k, text(v, k, path));
-        const std::string st = text(field(j, "status", path), "status", path);
-        rec.status = st == "completed"  ? SweepRecord::Status::Completed
-                     : st == "diverged" ? SweepRecord::Status::Diverged
-                     : st == "failed"
-                         ? SweepRecord::Status::Failed
-                         : throw std::runtime_error("flexbeam: sweep results " + path +
-                                                    ": unknown status '" + st + "'");
-        rec.message = text(field(j, "message", path), "message", path);
-        rec.wallSeconds = toNumber(field(j, "wall_s", path), path);
-        const Json& values = field(j, "values", path);
-        if (!values.is_object())
-            refuseFile(path, "field 'values' is not an object");
-        for (const auto& [k, v] : values.items())
-            rec.values.emplace_back(k, toNumber(v, path));
-        r.records.push_back(std::move(rec));
+        r.refuse("", std::string("not a results file: expected a JSON object, found ") +
+                         doc.type_name());
+    SweepResults res;
+    res.sweep = text(r, field(r, doc, "", "sweep"), "sweep");
+    res.caseDigest = fromHex(r, text(r, field(r, doc, "", "case_digest"), "case_digest"),
+                             "case_digest");
+    res.programDigest =
+        fromHex(r, text(r, field(r, doc, "", "program_digest"), "program_digest"),
+                "program_digest");
+    res.totalCases = wholeNumber(r, field(r, doc, "", "total_cases"), "total_cases");
+    const std::string shard = text(r, field(r, doc, "", "shard"), "shard");
+    try {
+        res.shard = SweepShard::parse(shard);
+    } catch (const std::invalid_argument& e) {
+        r.refuse("shard", "field 'shard': " + detail::quoteText(e.what(), 200));
     }
-    return r;
+    res.mergedShards =
+        wholeNumber(r, field(r, doc, "", "merged_shards"), "merged_shards");
+    res.wallSeconds = toNumber(r, field(r, doc, "", "wall_s"), "wall_s");
+    const Json& records = field(r, doc, "", "records");
+    if (!records.is_array())
+        r.refuse("records", std::string("field 'records': expected a list, found ") +
+                                records.type_name());
+    std::size_t i = 0;
+    for (const Json& j : records) {
+        const std::string at = "records[" + std::to_string(i++) + "]";
+        SweepRecord rec;
+        rec.index = wholeNumber(r, field(r, j, at, "index"), at + ".index");
+        rec.input.name = text(r, field(r, j, at, "name"), at + ".name");
+        const Json& inputs = field(r, j, at, "inputs");
+        if (!inputs.is_object())
+            r.refuse(at + ".inputs", "field '" + at +
+                                         ".inputs': expected an object, found " +
+                                         inputs.type_name());
+        for (const auto& [k, v] : inputs.items())
+            rec.input.inputs.emplace_back(k, text(r, v, at + ".inputs." + k));
+        const std::string st = text(r, field(r, j, at, "status"), at + ".status");
+        if (st == "completed")
+            rec.status = SweepRecord::Status::Completed;
+        else if (st == "diverged")
+            rec.status = SweepRecord::Status::Diverged;
+        else if (st == "failed")
+            rec.status = SweepRecord::Status::Failed;
+        else
+            r.refuse(at + ".status", "field '" + at + ".status': unknown status '" +
+                                         detail::quoteText(st) +
+                                         "' (expected completed, diverged or failed)");
+        rec.message = text(r, field(r, j, at, "message"), at + ".message");
+        rec.wallSeconds = toNumber(r, field(r, j, at, "wall_s"), at + ".wall_s");
+        const Json& values = field(r, j, at, "values");
+        if (!values.is_object())
+            r.refuse(at + ".values", "field '" + at +
+                                         ".values': expected an object, found " +
+                                         values.type_name());
+        for (const auto& [k, v] : values.items())
+            rec.values.emplace_back(k, toNumber(r, v, at + ".values." + k));
+        res.records.push_back(std::move(rec));
+    }
+    return res;
 }
 
 SweepResults Sweep::merge(const std::vector<std::string>& files) {
@@ -254,7 +523,9 @@ SweepResults Sweep::merge(const std::vector<std::string>& files) {
         throw std::runtime_error("flexbeam: Sweep::merge: " + what);
     };
     const int N = first.shard.count;
-    std::vector<int> fileOfShard(std::size_t(N), -1);
+    // Keyed by shard and case: the counts come from the files, and a corrupt
+    // count must not size an allocation.
+    std::map<int, int> fileOfShard;
     for (std::size_t i = 0; i < parts.size(); ++i) {
         const SweepResults& p = parts[i];
         if (p.sweep != first.sweep || p.caseDigest != first.caseDigest ||
@@ -272,25 +543,27 @@ SweepResults Sweep::merge(const std::vector<std::string>& files) {
         if (p.shard.count != N)
             refuse(files[i] + " is shard " + p.shard.text() + " but " + files[0] + " is shard " +
                    first.shard.text() + ": shards of a different count");
-        if (fileOfShard[std::size_t(p.shard.index)] >= 0)
+        const auto given = fileOfShard.find(p.shard.index);
+        if (given != fileOfShard.end())
             refuse("shard " + p.shard.text() + " is given twice (" +
-                   files[std::size_t(fileOfShard[std::size_t(p.shard.index)])] + " and " +
-                   files[i] + ")");
-        fileOfShard[std::size_t(p.shard.index)] = int(i);
+                   files[std::size_t(given->second)] + " and " + files[i] + ")");
+        fileOfShard[p.shard.index] = int(i);
     }
-    for (int s = 0; s < N; ++s)
-        if (fileOfShard[std::size_t(s)] < 0)
-            refuse("shard " + std::to_string(s) + "/" + std::to_string(N) +
-                   " is missing (given " + std::to_string(parts.size()) + " of " +
-                   std::to_string(N) + " shard files)");
+    if (int(fileOfShard.size()) < N) {
+        int s = 0;
+        while (fileOfShard.count(s))
+            ++s;
+        refuse("shard " + std::to_string(s) + "/" + std::to_string(N) +
+               " is missing (given " + std::to_string(parts.size()) + " of " +
+               std::to_string(N) + " shard files)");
+    }
     SweepResults m;
     m.sweep = first.sweep;
     m.caseDigest = first.caseDigest;
     m.programDigest = first.programDigest;
     m.totalCases = first.totalCases;
     m.mergedShards = N;
-    std::vector<const SweepRecord*> byIndex(std::size_t(first.totalCases), nullptr);
-    std::vector<int> fileOfCase(std::size_t(first.totalCases), -1);
+    std::map<int, std::pair<const SweepRecord*, int>> byIndex; // case: record, file
     for (std::size_t i = 0; i < parts.size(); ++i) {
         m.wallSeconds += parts[i].wallSeconds;
         for (const SweepRecord& r : parts[i].records) {
@@ -301,21 +574,26 @@ SweepResults Sweep::merge(const std::vector<std::string>& files) {
                 refuse(files[i] + " (shard " + parts[i].shard.text() + ") holds case " +
                        std::to_string(r.index) + ", which belongs to shard " +
                        std::to_string(r.index % N) + "/" + std::to_string(N));
-            if (byIndex[std::size_t(r.index)])
+            const auto given = byIndex.find(r.index);
+            if (given != byIndex.end())
                 refuse("case " + std::to_string(r.index) + " ('" + r.input.name +
-                       "') is given twice (" + files[std::size_t(fileOfCase[std::size_t(r.index)])] +
+                       "') is given twice (" + files[std::size_t(given->second.second)] +
                        " and " + files[i] + ")");
-            byIndex[std::size_t(r.index)] = &r;
-            fileOfCase[std::size_t(r.index)] = int(i);
+            byIndex[r.index] = {&r, int(i)};
         }
     }
-    for (int k = 0; k < first.totalCases; ++k) {
-        if (!byIndex[std::size_t(k)])
-            refuse("case " + std::to_string(k) + " is missing from " +
-                   files[std::size_t(fileOfShard[std::size_t(k % N)])] + " (shard " +
-                   std::to_string(k % N) + "/" + std::to_string(N) + ")");
-        m.records.push_back(*byIndex[std::size_t(k)]);
+    // Every case index in [0, totalCases) is held: the cases, in order.
+    int k = 0;
+    for (const auto& [index, held] : byIndex) {
+        if (index != k)
+            break;
+        m.records.push_back(*held.first);
+        ++k;
     }
+    if (k < first.totalCases)
+        refuse("case " + std::to_string(k) + " is missing from " +
+               files[std::size_t(fileOfShard.at(k % N))] + " (shard " +
+               std::to_string(k % N) + "/" + std::to_string(N) + ")");
     return m;
 }
 
