@@ -46,6 +46,9 @@ flexbeam_test(test_section_table)
 flexbeam_test(test_sweep)
 flexbeam_test(test_modal_analysis)
 flexbeam_test(test_extremes)
+# The readers of user files (section tables, sweep results and shards) fuzzed
+# with deterministic mutations of valid seeds; libFuzzer targets: tests/fuzz/.
+flexbeam_test(test_fuzz_readers)
 if(FLEXBEAM_SANITIZE)
     # AddressSanitizer intercepts malloc itself; the counter's malloc (which
     # forwards to __libc_malloc) would bypass it and break the link, and the
