@@ -26,6 +26,14 @@ if(FLEXBEAM_SANITIZE)
     message(STATUS "flexbeam: FLEXBEAM_SANITIZE=ON: every target built with ${FLEXBEAM_SANITIZE_FLAGS}")
 endif()
 
+# libFuzzer targets of the readers of user files (tests/fuzz/, which says how
+# to build and run them): clang++ only.
+option(FLEXBEAM_FUZZ "Build the libFuzzer targets of the file readers (clang++)" OFF)
+if(FLEXBEAM_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "flexbeam: FLEXBEAM_FUZZ=ON needs clang++ (libFuzzer); "
+                        "configure with CXX=clang++")
+endif()
+
 find_package(Simbody REQUIRED CONFIG)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # JSON files (sweep results and shards, the validation's outputs): nlohmann-json,
@@ -70,5 +78,8 @@ if(FLEXBEAM_BUILD_VALIDATION)
 endif()
 if(FLEXBEAM_BUILD_TESTS)
     add_subdirectory(tests)
+endif()
+if(FLEXBEAM_FUZZ)
+    add_subdirectory(tests/fuzz)
 endif()
 

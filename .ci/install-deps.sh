@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages flexbeam needs, only those that are missing.
 # Used by ./tests/run.sh and ./validation/run.sh. Nothing else is downloaded.
+# Usage: install-deps.sh [--fuzz]
 set -euo pipefail
 # xvfb and x11-apps (xwd): the test that opens the Visualizer on a virtual
 # X display and checks a screenshot. doxygen: the docs target and its test
@@ -12,6 +13,11 @@ set -euo pipefail
 packages=(cmake make g++ libsimbody-dev libeigen3-dev libgtest-dev libbenchmark-dev
           nlohmann-json3-dev python3 python3-numpy python3-matplotlib xvfb x11-apps doxygen
           slurm-wlm munge)
+# --fuzz: also clang and its runtime libraries (libFuzzer), for the fuzz
+# targets of the file readers (tests/fuzz/); not needed by the suite.
+if [ "${1:-}" = "--fuzz" ]; then
+    packages+=(clang libclang-rt-14-dev)
+fi
 missing=()
 for p in "${packages[@]}"; do
     if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
