@@ -12,6 +12,28 @@ option(FLEXBEAM_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(FLEXBEAM_BUILD_VALIDATION "Build the validation programs" ON)
 option(FLEXBEAM_BUILD_EXAMPLES "Build the examples" ON)
 
+# AddressSanitizer and UndefinedBehaviorSanitizer over every target (the
+# libraries, tests, examples, validation): `tests/sanitize.sh` configures
+# build-asan with this option and runs the whole suite. A UB finding aborts
+# the program (-fno-sanitize-recover), so it fails its test. Tests that cannot
+# run sanitized are left out by tests/CMakeLists.txt, each with its reason.
+option(FLEXBEAM_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
+if(FLEXBEAM_SANITIZE)
+    set(FLEXBEAM_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined
+        -fno-omit-frame-pointer)
+    add_compile_options(${FLEXBEAM_SANITIZE_FLAGS} -g)
+    add_link_options(${FLEXBEAM_SANITIZE_FLAGS})
+    message(STATUS "flexbeam: FLEXBEAM_SANITIZE=ON: every target built with ${FLEXBEAM_SANITIZE_FLAGS}")
+endif()
+
+# libFuzzer targets of the readers of user files (tests/fuzz/, which says how
+# to build and run them): clang++ only.
+option(FLEXBEAM_FUZZ "Build the libFuzzer targets of the file readers (clang++)" OFF)
+if(FLEXBEAM_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "flexbeam: FLEXBEAM_FUZZ=ON needs clang++ (libFuzzer); "
+                        "configure with CXX=clang++")
+endif()
+
 find_package(Simbody REQUIRED CONFIG)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # JSON files (sweep results and shards, the validation's outputs): nlohmann-json,
@@ -56,5 +78,8 @@ if(FLEXBEAM_BUILD_VALIDATION)
 endif()
 if(FLEXBEAM_BUILD_TESTS)
     add_subdirectory(tests)
+endif()
+if(FLEXBEAM_FUZZ)
+    add_subdirectory(tests/fuzz)
 endif()
 

@@ -51,7 +51,19 @@ flexbeam_test(test_stages)
 # ties each block to its region of this file).
 flexbeam_test(test_readme_snippets)
 flexbeam_test(test_split_stability)
-flexbeam_test(test_allocations) # replaces malloc to count: its own executable
+# The readers of user files (section tables, sweep results and shards) fuzzed
+# with deterministic mutations of valid seeds; libFuzzer targets: tests/fuzz/.
+flexbeam_test(test_fuzz_readers)
+if(FLEXBEAM_SANITIZE)
+    # AddressSanitizer intercepts malloc itself; the counter's malloc (which
+    # forwards to __libc_malloc) would bypass it and break the link, and the
+    # sanitizer's own allocations would be counted. The counts are a property
+    # of the unsanitized build; the normal suite checks them.
+    message(STATUS "flexbeam: FLEXBEAM_SANITIZE=ON: test_allocations left out "
+                   "(it replaces malloc, which AddressSanitizer owns)")
+else()
+    flexbeam_test(test_allocations) # replaces malloc to count: its own executable
+endif()
 # The two-link arm as a rigid-finite-element chain (validation/RigidFiniteElements.h).
 target_include_directories(test_modal_analysis PRIVATE ${CMAKE_SOURCE_DIR}/validation)
 
@@ -68,12 +80,21 @@ add_test(NAME Sweep.SlurmJobArrayOnALocalClusterMergesToTheUnshardedRun
 set_tests_properties(Sweep.SlurmJobArrayOnALocalClusterMergesToTheUnshardedRun PROPERTIES
                      SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE)
 
+# Under FLEXBEAM_SANITIZE the installed libraries are sanitized and an
+# unsanitized program cannot link them (the sanitizer runtimes come with the
+# program), so the programs built against the installed package (the README's
+# first program, the consumer) are built with the same sanitizer flags.
+set(flexbeam_consumer_flags "")
+if(FLEXBEAM_SANITIZE)
+    string(REPLACE ";" " " flexbeam_consumer_flags "${FLEXBEAM_SANITIZE_FLAGS}")
+endif()
 # The README's first program and its CMakeLists, built against the installed
 # package as a new user builds them, print what the README says they print.
 add_test(NAME Docs.FirstProgramBuildsAgainstTheInstalledPackageAndPrintsWhatTheReadmeSays
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/snippets/check_first_program.sh
                  ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/snippets/first_program
-                 ${CMAKE_SOURCE_DIR}/README.md ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_snippets.py)
+                 ${CMAKE_SOURCE_DIR}/README.md ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_snippets.py
+                 "${flexbeam_consumer_flags}")
 set_tests_properties(Docs.FirstProgramBuildsAgainstTheInstalledPackageAndPrintsWhatTheReadmeSays
                      PROPERTIES TIMEOUT 600)
 # Every ```cpp and ```cmake block of the README equals its tested program's
@@ -88,7 +109,7 @@ add_test(NAME Docs.SnippetCheckCatchesADriftedBlock
 # The exported CMake package works for a downstream Release build.
 add_test(NAME InstalledPackage.ConsumerBuildsAndRunsInRelease
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/check.sh ${CMAKE_BINARY_DIR}
-                 ${CMAKE_CURRENT_SOURCE_DIR}/consumer)
+                 ${CMAKE_CURRENT_SOURCE_DIR}/consumer "${flexbeam_consumer_flags}")
 set_tests_properties(InstalledPackage.ConsumerBuildsAndRunsInRelease PROPERTIES TIMEOUT 600)
 
 # The Visualizer opens and draws the beams: an example under Xvfb, screenshots
