@@ -62,6 +62,7 @@ set(FLEXBEAM_MODEL_SOURCES
     flexbeam/model/SectionLoads.cpp
     flexbeam/model/BeamModel.cpp
     flexbeam/model/BeamModelLoads.cpp
+    flexbeam/model/AppliedLoads.cpp
 )
 add_library(flexbeam_model ${FLEXBEAM_MODEL_SOURCES})
 add_library(flexbeam::model ALIAS flexbeam_model)

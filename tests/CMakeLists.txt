@@ -25,6 +25,7 @@ flexbeam_test(test_lagrange_consistency flexbeam::model)
 flexbeam_test(test_attached_body flexbeam::model)
 flexbeam_test(test_beam3d flexbeam::model)
 flexbeam_test(test_section_loads flexbeam::model)
+flexbeam_test(test_applied_loads flexbeam::model)
 
 # The Simbody layer and the tools around runs.
 flexbeam_test(test_conservation)

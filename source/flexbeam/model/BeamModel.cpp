@@ -14,6 +14,7 @@
 #include <memory>
 #include <cmath>
 #include <sstream>
+#include <tuple>
 #include <stdexcept>
 
 namespace flexbeam {
@@ -262,11 +263,24 @@ Eigen::VectorXd BeamModel::fromFE(const Eigen::VectorXd& q) const {
 
 BeamDynamics BeamModel::evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xd,
                                  const FrameMotion& V) const {
+    return evaluate(x, xd, V, GeneralizedLoad());
+}
+
+BeamDynamics BeamModel::evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xd,
+                                 const FrameMotion& V, const GeneralizedLoad& applied) const {
+    if (applied.onCoordinates.size() != 0 && applied.onCoordinates.size() != numCoordinates())
+        throw std::invalid_argument(
+            "flexbeam::BeamModel::evaluate: the applied load has " +
+            std::to_string(applied.onCoordinates.size()) +
+            " generalized forces, the model has " + std::to_string(numCoordinates()) +
+            " coordinates");
+    const GeneralizedLoad* a = applied.empty() ? nullptr : &applied;
     if (exact_)
-        return isReduced() ? detail::evaluateExactEquations(modal_, field_, options_, x, xd, V)
-                           : detail::evaluateExactEquations(fe_, field_, options_, x, xd, V);
-    return isReduced() ? detail::evaluateEquations(modal_, options_, x, xd, V)
-                       : detail::evaluateEquations(fe_, options_, x, xd, V);
+        return isReduced()
+                   ? detail::evaluateExactEquations(modal_, field_, options_, x, xd, V, a)
+                   : detail::evaluateExactEquations(fe_, field_, options_, x, xd, V, a);
+    return isReduced() ? detail::evaluateEquations(modal_, options_, x, xd, V, a)
+                       : detail::evaluateEquations(fe_, options_, x, xd, V, a);
 }
 
 std::pair<Eigen::VectorXd, Vector6d>
@@ -371,31 +385,10 @@ Eigen::Matrix3d BeamModel::sectionRotation(const Eigen::VectorXd& q, double x) c
 
 SectionMotion BeamModel::sectionMotionAt(const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                          double x) const {
-    const ElementShape sh = mesh_.shapeAt(x);
-    SectionMotion m;
-    m.position = Eigen::Vector3d(x + detail::dotRow(sh.idx1, sh.n1, q),
-                                 detail::dotRow(sh.idx2, sh.n2, q),
-                                 detail::dotRow(sh.idx3, sh.n2, q));
-    m.velocity = Eigen::Vector3d(detail::dotRow(sh.idx1, sh.n1, qd),
-                                 detail::dotRow(sh.idx2, sh.n2, qd),
-                                 detail::dotRow(sh.idx3, sh.n2, qd));
-    if (options_.model == DeformationModel::CCM) {
-        const auto [wc, wcDot] = foreshortening(mesh_, q, &qd, x);
-        m.position[0] += wc;
-        m.velocity[0] += wcDot;
-    }
-    const double psi = detail::dotRow(sh.idx2, sh.dn2, q), chi = detail::dotRow(sh.idx3, sh.dn2, q);
-    const Eigen::Matrix3d Rz = Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-    const Eigen::Matrix3d Rzy =
-        Rz * Eigen::AngleAxisd(-chi, Eigen::Vector3d::UnitY()).toRotationMatrix();
-    m.rotation =
-        Rzy * Eigen::AngleAxisd(detail::dotRow(sh.idx4, sh.n1, q), Eigen::Vector3d::UnitX())
-                  .toRotationMatrix();
-    // R_FS = Rz(psi) Ry(-chi) Rx(phi): omega = psi' z + Rz (-chi' y) + Rz Ry (phi' x).
-    m.angularVelocity = detail::dotRow(sh.idx2, sh.dn2, qd) * Eigen::Vector3d::UnitZ() -
-                        detail::dotRow(sh.idx3, sh.dn2, qd) * Rz.col(1) +
-                        detail::dotRow(sh.idx4, sh.n1, qd) * Rzy.col(0);
-    return m;
+    double wc = 0, wcDot = 0;
+    if (options_.model == DeformationModel::CCM)
+        std::tie(wc, wcDot) = foreshortening(mesh_, q, &qd, x);
+    return motionOf(mesh_.shapeAt(x), x, q, qd, wc, wcDot);
 }
 
 double BeamModel::curvature(const Eigen::VectorXd& q, double x) const {

@@ -35,6 +35,7 @@ M is constant, symmetric positive definite and banded; E has a column per
 component of A. Evaluation costs O(n); with modal reduction (ModalOptions)
 the same equations run on projected k x k operators, O(k^2). */
 
+#include "flexbeam/model/AppliedLoads.h"
 #include "flexbeam/model/AttachedBody.h"
 #include "flexbeam/model/BandMatrix.h"
 #include "flexbeam/model/BeamDynamics.h"
@@ -170,6 +171,43 @@ public:
     /** Generalized: evaluates the equations of motion (see BeamDynamics). */
     BeamDynamics evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xd,
                           const FrameMotion& V) const;
+    /** The same with loads applied along the beam (AppliedLoads.h): @p
+    applied.onCoordinates joins the generalized forces of the coordinates'
+    equations and @p applied.onRoot the beam's load on its hub (both in the
+    share of everything but the damping, BeamDynamics::Share). */
+    BeamDynamics evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& xd,
+                          const FrameMotion& V, const GeneralizedLoad& applied) const;
+
+    /** @name Loads along the beam (AppliedLoads.h)
+    The two steps of applying loads: the sections' motion where the loads
+    act (what a load function needs), then the loads' generalized forces.
+    Both sweep the beam once, O(n + number of stations), and keep the
+    capacity of their output vectors (no allocation per station). */
+    ///@{
+    /** Generalized: the section frames at @p stations (ascending, each in
+    [0, L], m) relative to F with their rates, as sectionMotionAt() gives
+    them one by one (the CCM's foreshortening and its rate included).
+    Throws std::invalid_argument for a station outside [0, L] or out of
+    order. */
+    void sectionMotions(const Eigen::VectorXd& x, const Eigen::VectorXd& xd,
+                        const std::vector<double>& stations,
+                        std::vector<SectionMotion>& motions) const;
+    /** Generalized: the generalized forces of @p loads (ascending stations,
+    in F) at coordinates @p x, with @p motions the sectionMotions() at their
+    stations (for the moments about F's origin): the virtual work through
+    the beam's field (AppliedLoads.h), exact for the model's field, the
+    foreshortening's geometric stiffness included. Throws
+    std::invalid_argument for sizes that do not match or stations out of
+    order. */
+    void generalizedLoad(const Eigen::VectorXd& x, const std::vector<StationLoad>& loads,
+                         const std::vector<SectionMotion>& motions,
+                         GeneralizedLoad& out) const;
+    /** The spatial force (moment about F's origin; force) of @p loads at
+    the centroids of @p motions, in F: GeneralizedLoad::onRoot without the
+    coordinates' part. */
+    static Vector6d loadResultant(const std::vector<StationLoad>& loads,
+                                  const std::vector<SectionMotion>& motions);
+    ///@}
     /** Generalized momentum of beam, tip and attached bodies: (dT2/dxd, P),
     P = dT2/dV = (angular momentum about F's origin; linear momentum), in F. */
     std::pair<Eigen::VectorXd, Vector6d> generalizedMomentum(const Eigen::VectorXd& x,
@@ -244,14 +282,17 @@ public:
     §8). @p xdd are the accelerations, @p A the effective acceleration
     (alpha, a - g) of F, in F, @p portWrenches the wrenches on the beam at the
     attached bodies' sections (BeamDynamics; empty: none). At station 0 it
-    is the beam's whole load on its hub, W of BeamDynamics. Allocates and
+    is the beam's whole load on its hub, W of BeamDynamics. @p appliedBeyond
+    is the resultant of the loads applied along the beam on [station, L]
+    (loadResultant(), about F's origin, in F). Allocates and
     assembles O(n): an output, not for the right-hand side. Throws
     std::invalid_argument for a station outside [0, L] or sizes that do not
     match. */
     Vector6d outboardLoad(double station, const Eigen::VectorXd& x,
                           const Eigen::VectorXd& xd, const Eigen::VectorXd& xdd,
                           const FrameMotion& V, const Vector6d& A,
-                          const std::vector<Vector6d>& portWrenches = {}) const;
+                          const std::vector<Vector6d>& portWrenches = {},
+                          const Vector6d& appliedBeyond = Vector6d::Zero()) const;
     /** Generalized: the section loads at @p station (SectionLoads.h: outboard
     part on inboard part, in the section frame) by @p method. The arguments
     are those of outboardLoad(); the Displacement method uses only @p x,
@@ -261,7 +302,8 @@ public:
                               const FrameMotion& V, const Vector6d& A,
                               const std::vector<Vector6d>& portWrenches = {},
                               SectionLoadMethod method =
-                                  SectionLoadMethod::ForceSummation) const;
+                                  SectionLoadMethod::ForceSummation,
+                              const Vector6d& appliedBeyond = Vector6d::Zero()) const;
     /** FE: the Displacement-method loads at @p station from q alone: M_z =
     EI_z w2'', M_y = -EI_y w3'', V_y = -EI_z w2''', V_z = -EI_y w3''', T = GJ
     phi' and N = EA w1' (N = 0 without axial DOFs), in the section frame, of
@@ -314,6 +356,10 @@ private:
     Eigen::VectorXd modalFrequencies_;
 
     void buildModalBasis();
+    /** The section at @p x with shape @p sh, given its foreshortening @p wc
+    and rate @p wcDot (sectionMotionAt(), sectionMotions()). */
+    SectionMotion motionOf(const ElementShape& sh, double x, const Eigen::VectorXd& q,
+                           const Eigen::VectorXd& qd, double wc, double wcDot) const;
     /** FE T2 of the part [from, L] (outboardLoad()). */
     detail::SecondOrderInertia<BandMatrix> inertiaBeyond(double from) const;
     /** The tip mass's rotational inertia (TipInertia and tipRotaryInertia)

@@ -64,7 +64,8 @@ detail::SecondOrderInertia<BandMatrix> BeamModel::inertiaBeyond(double from) con
 Vector6d BeamModel::outboardLoad(double station, const Eigen::VectorXd& x,
                                  const Eigen::VectorXd& xd, const Eigen::VectorXd& xdd,
                                  const FrameMotion& V, const Vector6d& A,
-                                 const std::vector<Vector6d>& portWrenches) const {
+                                 const std::vector<Vector6d>& portWrenches,
+                                 const Vector6d& appliedBeyond) const {
     checkStation("outboardLoad", station, length());
     checkSize("outboardLoad", "x", x.size(), numCoordinates());
     checkSize("outboardLoad", "xd", xd.size(), numCoordinates());
@@ -77,7 +78,7 @@ Vector6d BeamModel::outboardLoad(double station, const Eigen::VectorXd& x,
         const detail::ExactField seg = detail::buildExactField(
             mesh_, profile_, options_, tipX_, tipBody(), bodies_, basis_, station);
         const detail::ExactInertia ex = detail::exactInertia(seg, options_, x, xd, V);
-        Vector6d W = ex.dragOnHub - ex.hA - ex.A * A - ex.E.transpose() * xdd;
+        Vector6d W = appliedBeyond + ex.dragOnHub - ex.hA - ex.A * A - ex.E.transpose() * xdd;
         for (int j = 0; j < numAttachedBodies() && !portWrenches.empty(); ++j)
             if (bodies_[j].station >= station)
                 W += ex.ports[j].port.T.transpose() * portWrenches[j];
@@ -90,7 +91,7 @@ Vector6d BeamModel::outboardLoad(double station, const Eigen::VectorXd& x,
     // dP/dt = b + A_seg A + E_seg^T qdd (gravity is in A = (alpha, a - g)).
     const detail::SecondOrderInertia<BandMatrix> seg = inertiaBeyond(station);
     const detail::InertiaAtState s = detail::inertiaAtState(seg, q, qd);
-    Vector6d W = -detail::momentumRateTerms(s, qd, V.omega) - s.A * A -
+    Vector6d W = appliedBeyond - detail::momentumRateTerms(s, qd, V.omega) - s.A * A -
                  s.E.transpose() * qdd;
     if (options_.linearDrag > 0 || options_.quadraticDrag > 0) {
         detail::FeOperators drag;
@@ -147,7 +148,8 @@ SectionLoads BeamModel::sectionLoads(double station, const Eigen::VectorXd& x,
                                      const Eigen::VectorXd& xd, const Eigen::VectorXd& xdd,
                                      const FrameMotion& V, const Vector6d& A,
                                      const std::vector<Vector6d>& portWrenches,
-                                     SectionLoadMethod method) const {
+                                     SectionLoadMethod method,
+                                     const Vector6d& appliedBeyond) const {
     checkStation("sectionLoads", station, length());
     checkSize("sectionLoads", "x", x.size(), numCoordinates());
     const Eigen::VectorXd q = toFE(x);
@@ -158,7 +160,8 @@ SectionLoads BeamModel::sectionLoads(double station, const Eigen::VectorXd& x,
     if (summation || !mesh_.hasAxialDofs()) {
         // The load about F's origin moved to the deformed centroid and
         // turned into the section frame.
-        const Vector6d W = outboardLoad(station, x, xd, xdd, V, A, portWrenches);
+        const Vector6d W =
+            outboardLoad(station, x, xd, xdd, V, A, portWrenches, appliedBeyond);
         const Eigen::Vector3d u = displacement(q, station);
         const Eigen::Vector3d p(station + u[0], u[1], u[2]);
         const Eigen::Matrix3d R = sectionRotation(q, station);

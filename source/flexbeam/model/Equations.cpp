@@ -33,7 +33,7 @@ Eigen::Matrix<double, Eigen::Dynamic, 6> couplingMatrix(const Ops& ops,
 template <class Ops>
 BeamDynamics evaluateEquations(const Ops& ops, const BeamOptions& o,
                                const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                               const FrameMotion& V) {
+                               const FrameMotion& V, const GeneralizedLoad* applied) {
     const auto& k = ops.kinetic;
     const InertiaAtState s = inertiaAtState(k, q, qd);
     const Eigen::Vector3d& w = V.omega;
@@ -64,9 +64,14 @@ BeamDynamics evaluateEquations(const Ops& ops, const BeamOptions& o,
     // Applied (drag) forces on the coordinates and on the hub.
     const DragForces drag = dragForces(ops, o, q, qd, V);
     f += drag.onCoordinates;
+    // Loads applied along the beam (AppliedLoads.h).
+    if (applied && applied->onCoordinates.size() > 0)
+        f += applied->onCoordinates;
 
     // Hub reaction: velocity-dependent terms b = d/dt(momentum) at A = 0, qdd = 0.
-    const Vector6d W = drag.onHub - momentumRateTerms(s, qd, w);
+    Vector6d W = drag.onHub - momentumRateTerms(s, qd, w);
+    if (applied)
+        W += applied->onRoot;
 
     // Accelerations: only the q-dependent parts of E need a solve; M^-1 of
     // the constant parts is precomputed.
@@ -133,10 +138,10 @@ BeamDynamics evaluateEquations(const Ops& ops, const BeamOptions& o,
 
 template BeamDynamics evaluateEquations(const FeOperators&, const BeamOptions&,
                                         const Eigen::VectorXd&, const Eigen::VectorXd&,
-                                        const FrameMotion&);
+                                        const FrameMotion&, const GeneralizedLoad*);
 template BeamDynamics evaluateEquations(const ModalOperators&, const BeamOptions&,
                                         const Eigen::VectorXd&, const Eigen::VectorXd&,
-                                        const FrameMotion&);
+                                        const FrameMotion&, const GeneralizedLoad*);
 template Eigen::Matrix<double, Eigen::Dynamic, 6> couplingMatrix(const FeOperators&,
                                                                  const Eigen::VectorXd&);
 template Eigen::Matrix<double, Eigen::Dynamic, 6> couplingMatrix(const ModalOperators&,

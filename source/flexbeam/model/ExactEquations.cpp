@@ -12,10 +12,14 @@ namespace flexbeam::detail {
 template <class Ops>
 BeamDynamics evaluateExactEquations(const Ops& ops, const ExactField& field,
                                     const BeamOptions& o, const Eigen::VectorXd& q,
-                                    const Eigen::VectorXd& qd, const FrameMotion& V) {
+                                    const Eigen::VectorXd& qd, const FrameMotion& V,
+                                    const GeneralizedLoad* applied) {
     const ExactInertia ex = exactInertia(field, o, q, qd, V);
     // q equations: M(q) qdd + E(q) A + h_q = -K q - C qd + Q_drag.
     Eigen::VectorXd f = ex.dragOnCoordinates - ex.hq - mul(ops.stiffness, q);
+    if (applied && applied->onCoordinates.size() > 0)
+        f += applied->onCoordinates;
+    const Vector6d onRoot = applied ? applied->onRoot : Vector6d::Zero();
     Eigen::VectorXd fd; // the Rayleigh damping alone (BeamDynamics::Share)
     if (!isEmpty(ops.damping))
         fd = -mul(ops.damping, qd);
@@ -36,13 +40,13 @@ BeamDynamics evaluateExactEquations(const Ops& ops, const ExactField& field,
     d.Y = llt.solve(ex.E);
     // Hub: W = -(A_rig A + E^T qdd + h_A) + W_drag.
     if (split) {
-        d.rest.W0 = ex.dragOnHub - ex.hA - ex.E.transpose() * d.rest.qdd0;
+        d.rest.W0 = onRoot + ex.dragOnHub - ex.hA - ex.E.transpose() * d.rest.qdd0;
         d.damping.W0 = -(ex.E.transpose() * d.damping.qdd0);
         d.W0 = d.rest.W0 + d.damping.W0;
         d.rest.a0.resize(field.numPorts);
         d.damping.a0.resize(field.numPorts);
     } else {
-        d.W0 = ex.dragOnHub - ex.hA - ex.E.transpose() * d.qdd0;
+        d.W0 = onRoot + ex.dragOnHub - ex.hA - ex.E.transpose() * d.qdd0;
     }
     d.Lambda = -ex.A + ex.E.transpose() * d.Y;
     // Ports: a wrench W_j at S_j enters the q equations as J_j^T W_j and the
@@ -72,9 +76,11 @@ BeamDynamics evaluateExactEquations(const Ops& ops, const ExactField& field,
 
 template BeamDynamics evaluateExactEquations(const FeOperators&, const ExactField&,
                                              const BeamOptions&, const Eigen::VectorXd&,
-                                             const Eigen::VectorXd&, const FrameMotion&);
+                                             const Eigen::VectorXd&, const FrameMotion&,
+                                             const GeneralizedLoad*);
 template BeamDynamics evaluateExactEquations(const ModalOperators&, const ExactField&,
                                              const BeamOptions&, const Eigen::VectorXd&,
-                                             const Eigen::VectorXd&, const FrameMotion&);
+                                             const Eigen::VectorXd&, const FrameMotion&,
+                                             const GeneralizedLoad*);
 
 } // namespace flexbeam::detail

@@ -4,6 +4,7 @@
 // Lagrange equations of the second-order kinetic energy, eqs 24-29 and
 // A.1-A.7 generalized to 3-D frame motion). Not public API.
 
+#include "flexbeam/model/AppliedLoads.h"
 #include "flexbeam/model/BeamDynamics.h"
 #include "flexbeam/model/BeamOptions.h"
 #include "flexbeam/model/detail/ExactField.h"
@@ -12,11 +13,11 @@
 namespace flexbeam::detail {
 
 /** Evaluates the equations of motion in the coordinates of @p ops (see
-BeamDynamics). */
+BeamDynamics), with the loads @p applied along the beam (none if null). */
 template <class Ops>
 BeamDynamics evaluateEquations(const Ops& ops, const BeamOptions& o,
                                const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                               const FrameMotion& V);
+                               const FrameMotion& V, const GeneralizedLoad* applied = nullptr);
 
 /** The coupling matrix E(q) (n x 6, a column per component of the effective
 frame acceleration A) of the q equations M qdd = f - E A. */
@@ -30,7 +31,8 @@ per evaluation; stiffness and Rayleigh damping are those of @p ops. */
 template <class Ops>
 BeamDynamics evaluateExactEquations(const Ops& ops, const ExactField& field,
                                     const BeamOptions& o, const Eigen::VectorXd& q,
-                                    const Eigen::VectorXd& qd, const FrameMotion& V);
+                                    const Eigen::VectorXd& qd, const FrameMotion& V,
+                                    const GeneralizedLoad* applied = nullptr);
 
 } // namespace flexbeam::detail
 #endif
