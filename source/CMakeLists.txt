@@ -98,6 +98,8 @@ add_library(flexbeam_simbody
     flexbeam/simbody/Beam.cpp
     flexbeam/simbody/BeamLoads.cpp
     flexbeam/simbody/BeamMeasure.cpp
+    flexbeam/simbody/BeamLoad.cpp
+    flexbeam/simbody/AppliedLoadEvaluation.cpp
 )
 add_library(flexbeam::simbody ALIAS flexbeam_simbody)
 target_link_libraries(flexbeam_simbody PUBLIC flexbeam_model SimTKsimbody SimTKmath SimTKcommon)

@@ -52,6 +52,7 @@ flexbeam_test(test_stages)
 # ties each block to its region of this file).
 flexbeam_test(test_readme_snippets)
 flexbeam_test(test_split_stability)
+flexbeam_test(test_beam_loads)
 # The readers of user files (section tables, sweep results and shards) fuzzed
 # with deterministic mutations of valid seeds; libFuzzer targets: tests/fuzz/.
 flexbeam_test(test_fuzz_readers)

@@ -8,6 +8,7 @@ Umbrella header: the whole public API of flexbeam, layer by layer (README,
 #include "flexbeam/model/SectionProfile.h"
 // The Simbody layer.
 #include "flexbeam/simbody/Beam.h"
+#include "flexbeam/simbody/BeamLoad.h"
 #include "flexbeam/simbody/BeamMeasure.h"
 #include "flexbeam/simbody/BeamSubsystem.h"
 #include "flexbeam/simbody/SimbodyEigen.h"

@@ -287,6 +287,7 @@ public:
 
 private:
     friend class BeamSubsystem;
+    friend class BeamLoad;
     Beam(BeamSubsystem::Guts* guts, int index, bool single)
         : guts_(guts), index_(index), single_(single) {}
     /** The subsystem's beams this handle addresses, in piece order. */

@@ -19,7 +19,7 @@ SectionLoads Beam::calcSectionLoads(const SimTK::State& s, double x,
     const auto [p, xl] = locate(x);
     const BeamSubsystem::Guts::LoadState l = guts_->loadState(s, p, "calcSectionLoads");
     return guts_->beam(p).model->sectionLoads(xl, l.x, l.xd, l.xdd, l.V, l.A, l.ports,
-                                              method);
+                                              method, guts_->appliedLoadBeyond(s, p, xl));
 }
 
 SimTK::SpatialVec Beam::calcRootReaction(const SimTK::State& s) const {
@@ -58,7 +58,8 @@ Beam::StressPeak Beam::calcMaxFibreStress(const SimTK::State& s,
             at.insert(at.end(), {{b, b}, {b, std::max(0.0, b - 1e-9 * m.length())}});
         for (const auto& [x, xs] : at) {
             const SectionLoads loads =
-                m.sectionLoads(x, l.x, l.xd, l.xdd, l.V, l.A, l.ports, method);
+                m.sectionLoads(x, l.x, l.xd, l.xdd, l.V, l.A, l.ports, method,
+                               guts_->appliedLoadBeyond(s, all[i], x));
             const double sigma = maxFibreStress(loads, m.sectionAt(xs).stress, !m.isPlanar());
             if (sigma > peak.stress) {
                 peak.stress = sigma;

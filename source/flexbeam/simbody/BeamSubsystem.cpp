@@ -492,6 +492,20 @@ int BeamSubsystem::Guts::realizeSubsystemTopologyImpl(State& s) const {
     if (nz > 0)
         allocateZ(s, Vector(nz, 0.0));
     dynamicsCache_ = allocateCacheEntry(s, Stage::Dynamics, new Value<DynamicsCache>());
+    // The loads along the beams: every load's stations on each beam, in
+    // order (AppliedLoadEvaluation.cpp), and their amplitudes.
+    loadSamples_.assign(beams_.size(), {});
+    for (int b = 0; b < numBeams(); ++b) {
+        for (int i = 0; i < numLoads(); ++i)
+            appendLoadSamples(i, b, 0.0, loadSamples_[b]);
+        std::stable_sort(loadSamples_[b].begin(), loadSamples_[b].end(),
+                         [](const LoadSample& a, const LoadSample& c) {
+                             return a.station < c.station;
+                         });
+    }
+    if (!loads_.empty())
+        loadAmplitudes_ = allocateDiscreteVariable(
+            s, Stage::Dynamics, new Value<Vector>(Vector(numLoads(), 1.0)));
     return 0;
 }
 

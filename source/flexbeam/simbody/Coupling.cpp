@@ -337,6 +337,8 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
     bool damped = false; // any beam with a damping share
     std::vector<RootKinematics>& kin = ws.kinematics;
     kin.resize(nb);
+    cache.loadPower.assign(loads_.size(), 0.0);
+    cache.loadResultant.assign(loads_.size(), SimTK::SpatialVec(Vec3(0), Vec3(0)));
 
     for (int b = 0; b < nb; ++b) {
         const BeamRecord& r = beams_[b];
@@ -349,7 +351,18 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
         const int p = r.parent;
         kin[b] = p < 0 ? rootKinematics(s, b) : childKinematics(b, kin[p], q(s, p), qd(s, p));
         const RootKinematics& k = kin[b];
-        bc.dynamics = r.model->evaluate(qb, qdb, k.V);
+        if (!loadSamples_[b].empty()) {
+            // The loads along the beam, applied through its field.
+            evaluateLoads(s, b, loadSamples_[b], k, qb, qdb, bc.loadEvaluation,
+                          &cache.loadPower, &cache.loadResultant);
+            r.model->generalizedLoad(qb, bc.loadEvaluation.loads, bc.loadEvaluation.motions,
+                                     bc.applied);
+            bc.dynamics = r.model->evaluate(qb, qdb, k.V, bc.applied);
+        } else {
+            bc.applied.onCoordinates.resize(0);
+            bc.applied.onRoot.setZero();
+            bc.dynamics = r.model->evaluate(qb, qdb, k.V);
+        }
         const BeamDynamics& d = bc.dynamics;
         const Eigen::Matrix3d R_FG = toEigen(k.R_GF).transpose();
         // The effective acceleration of F (in F) as a function of the

@@ -7,6 +7,7 @@
 // CarriedBodies.cpp (carry(), attachment kinematics and errors, assembly).
 
 #include "flexbeam/model/BeamModel.h"
+#include "flexbeam/simbody/BeamLoad.h"
 #include "flexbeam/simbody/BeamSubsystem.h"
 #include "flexbeam/simbody/detail/OnceWarning.h"
 
@@ -73,6 +74,51 @@ public:
         mutable detail::OnceWarning planeWarning;
         bool laterPiece = false; ///< a piece of a split beam other than its first
     };
+    /** A load applied along a Beam (BeamLoad.h), in the Beam's arc length. */
+    struct LoadRecord {
+        /** The subsystem's beams (pieces) the load's Beam is made of, in
+        order, and the arc length where each starts. */
+        std::vector<int> pieces;
+        std::vector<double> pieceStart;
+        bool point = true;
+        double station = 0;       ///< a point load's arc length, m
+        double from = 0, to = 0;  ///< a distributed load's span, m
+        LoadFrame frame = LoadFrame::Ground;
+        LoadValue constant;       ///< the value when there is no function
+        LoadFunction function;    ///< empty: the constant
+        int points = 3;           ///< Gauss points per interval
+        std::vector<double> breaks;
+    };
+    /** One station where a load is evaluated: the load, the station on its
+    piece (m), the quadrature weight (m; 1 for a point load) and the arc
+    length along the load's Beam. */
+    struct LoadSample {
+        int load = 0;
+        double station = 0;
+        double weight = 1;
+        double arc = 0;
+    };
+    /** BeamLoad's constructors: validates nothing (BeamLoad.cpp does), adds
+    the record, returns its index; invalidates the topology. */
+    int addLoad(LoadRecord record);
+    const LoadRecord& load(int i) const { return loads_.at(i); }
+    int numLoads() const { return int(loads_.size()); }
+    /** The stations of load @p i on piece @p b at or beyond the local
+    station @p from (m), ascending (AppliedLoadEvaluation.cpp). */
+    void appendLoadSamples(int i, int b, double from, std::vector<LoadSample>& out) const;
+    /** Every load's stations on piece @p b (found at realizeTopology()). */
+    const std::vector<LoadSample>& loadSamples(int b) const { return loadSamples_[b]; }
+    /** The amplitudes of the loads (a discrete variable, Stage::Dynamics). */
+    const SimTK::Vector& loadAmplitudes(const SimTK::State& s) const;
+    SimTK::Vector& updLoadAmplitudes(SimTK::State& s) const;
+    /** The per-section view of beam b's load stations: what evaluating
+    them needs and gives. */
+    struct LoadEvaluation {
+        std::vector<double> stations;
+        std::vector<SectionMotion> motions;
+        std::vector<StationLoad> loads;
+    };
+
     /** Kinematics of beam b's root frame F (Stage::Velocity). */
     struct RootKinematics {
         SimTK::Rotation R_GF;
@@ -80,9 +126,30 @@ public:
         SimTK::Vec3 w_G;    ///< F's angular velocity (the hub's for a root beam), in Ground
         FrameMotion V;      ///< (omega, v) of F, in F
     };
+    /** Evaluates the loads at @p samples of piece @p b (Stage::Velocity):
+    the sections' motion, each load's value in F (amplitude and weight
+    applied) into @p e, and, if @p power is given, each load's power and
+    resultant in Ground added to @p power and @p resultant (indexed by
+    load). @p k is b's root kinematics, @p R_GRoot the load Beam's root
+    frame in Ground for LoadFrame::Root. Throws std::runtime_error for a
+    load function that throws or returns a non-finite value. */
+    void evaluateLoads(const SimTK::State& s, int b, const std::vector<LoadSample>& samples,
+                       const RootKinematics& k, const Eigen::VectorXd& x,
+                       const Eigen::VectorXd& xd, LoadEvaluation& e,
+                       std::vector<double>* power = nullptr,
+                       std::vector<SimTK::SpatialVec>* resultant = nullptr) const;
+    /** The resultant of the loads on piece @p b's part [@p from, L] about
+    F's origin, in F (Stage::Velocity): the applied share of the section
+    loads by force summation. */
+    Vector6d appliedLoadBeyond(const SimTK::State& s, int b, double from) const;
+
     /** Per-beam results of the Dynamics stage, reused at Acceleration. */
     struct BeamCache {
         BeamDynamics dynamics;
+        /** The loads along the beam (BeamLoad.h) as applied: their stations'
+        motions and values in F, and their generalized forces. */
+        LoadEvaluation loadEvaluation;
+        GeneralizedLoad applied;
         Matrix6d Phi; // A_F = Phi * A_B + kappa (F frame <- hub body, Ground)
         Vector6d kappa;
         std::vector<Vector6d> portWrench; // W_j on the beam at its ports (F axes, at S_j)
@@ -137,6 +204,9 @@ public:
     };
     struct DynamicsCache {
         std::vector<BeamCache> beams;
+        /** Each load's power (W) and resultant in Ground (about its origin). */
+        std::vector<double> loadPower;
+        std::vector<SimTK::SpatialVec> loadResultant;
         Workspace work;
     };
 
@@ -348,6 +418,16 @@ private:
     mutable std::vector<int> hubSlot_;                  // beam -> index into touched_
     mutable std::vector<std::vector<int>> carriedSlot_; // beam, carried -> touched_
     mutable SimTK::CacheEntryIndex dynamicsCache_;
+    std::vector<LoadRecord> loads_;
+    /** Per beam, every load's stations on it, ascending (topology). */
+    mutable std::vector<std::vector<LoadSample>> loadSamples_;
+    mutable SimTK::DiscreteVariableIndex loadAmplitudes_;
+public:
+    /** The cache of the Dynamics stage (realized). */
+    const DynamicsCache& dynamicsCache(const SimTK::State& s) const {
+        return SimTK::Value<DynamicsCache>::downcast(getCacheEntry(s, dynamicsCache_)).get();
+    }
+private:
     // Diagnostic, not state: why the last simulation was stopped.
     mutable std::string divergence_;
 
