@@ -14,6 +14,8 @@
 
 #include <cmath>
 #include <iostream>
+#include <algorithm>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 
@@ -60,6 +62,16 @@ BeamSection steelStrip() {
     s.outOfPlaneBendingStiffness = 90.0;
     s.torsionalStiffness = 40.0;
     s.polarInertiaPerLength = 1e-4;
+    return s;
+}
+
+// A soft strip for the dynamic runs (low frequencies: few steps).
+BeamSection softStrip() {
+    BeamSection s = steelStrip();
+    s.bendingStiffness = 3.0;
+    s.outOfPlaneBendingStiffness = 2.0;
+    s.torsionalStiffness = 1.0;
+    s.polarInertiaPerLength = 1e-3;
     return s;
 }
 
@@ -301,5 +313,324 @@ TEST(BeamLoadInput, AFunctionThatReturnsNaNOrThrowsIsReported) {
                       std::string::npos)
                 << what;
         }
+    }
+}
+
+namespace {
+
+// A hub on a pin about z (Ground's), free to spin, with one beam: no motor.
+struct SpinningHub {
+    SimTK::MultibodySystem system;
+    SimTK::SimbodyMatterSubsystem matter{system};
+    SimTK::GeneralForceSubsystem forces{system};
+    BeamSubsystem beams{system};
+    MobilizedBody::Pin hub;
+    std::unique_ptr<Beam> beam;
+    SpinningHub(const BeamSection& section, const BeamOptions& o) {
+        hub = MobilizedBody::Pin(
+            matter.Ground(), Transform(),
+            SimTK::Body::Rigid(SimTK::MassProperties(1, Vec3(0), SimTK::Inertia(0.5, 0.5, 0.8))),
+            Transform());
+        beam = std::make_unique<Beam>(beams, hub, Transform(Vec3(0.1, 0, 0)), section, o);
+    }
+};
+
+} // namespace
+
+// The energy budget with dead and follower loads (and a Root-frame
+// distributed load): E - E0 equals the work of the beam loads, the integral
+// of BeamLoadPower, to the integrator's accuracy. Without the loads' work
+// the budget is off by far more (the test can fail).
+TEST(BeamLoadEnergy, BudgetClosesWithDeadAndFollowerLoads) {
+    for (DeformationModel model : {DeformationModel::CCM, DeformationModel::TLM}) {
+        BeamOptions o;
+        o.length = 1.2;
+        o.numElements = 4;
+        o.model = model;
+        o.rangeLimit = std::numeric_limits<double>::infinity(); // large motion on purpose
+        SpinningHub m(softStrip(), o);
+        BeamLoad::point(m.beams, *m.beam, 1.2, Vec3(0.5, -2.0, 0), Vec3(0), LoadFrame::Ground);
+        BeamLoad::point(m.beams, *m.beam, 0.9, Vec3(-1.0, 1.5, 0), Vec3(0, 0, 0.4),
+                        LoadFrame::Section);
+        BeamLoad::distributed(m.beams, *m.beam, Vec3(0, 0.8, 0), Vec3(0), LoadFrame::Root, 0.3,
+                              1.1);
+        BeamLoadPower power(m.beams);
+        SimTK::Measure::Integrate work(m.beams, power, SimTK::Measure::Zero());
+        State s = m.system.realizeTopology();
+        m.hub.setRate(s, 2.0);
+        m.beam->setQ(s, toSimTK(m.beam->getModel().staticTipLoadShape(0.02)));
+        SimTK::RungeKuttaMersonIntegrator integ(m.system);
+        integ.setAccuracy(1e-10);
+        SimTK::TimeStepper ts(m.system, integ);
+        ts.initialize(s);
+        work.setValue(ts.updIntegrator().updAdvancedState(), 0.0);
+        const double E0 = test::totalEnergy(m.system, m.beams, ts.getState());
+        double worst = 0, largestWork = 0;
+        for (int k = 1; k <= 20; ++k) {
+            ts.stepTo(0.05 * k);
+            const State& st = ts.getState();
+            m.system.realize(st, Stage::Acceleration);
+            const double E = test::totalEnergy(m.system, m.beams, st);
+            worst = std::max(worst, std::abs(E - E0 - work.getValue(st)));
+            largestWork = std::max(largestWork, std::abs(work.getValue(st)));
+        }
+        EXPECT_GT(largestWork, 0.05) << "the loads must do work for the test to mean something";
+        EXPECT_LT(worst, 1e-7 * std::max(1.0, largestWork)) << (model == DeformationModel::CCM ? "CCM" : "TLM");
+    }
+}
+
+// A free-floating body with a beam, no gravity: an internal pair of loads
+// (equal and opposite couples at two stations, opposite forces at one)
+// leaves the total momentum unchanged; a dead force F changes the linear
+// momentum by F t exactly.
+TEST(BeamLoadMomentum, InternalPairConservesAndADeadForceChangesItByFt) {
+    for (int external = 0; external < 2; ++external) {
+        SimTK::MultibodySystem system;
+        SimTK::SimbodyMatterSubsystem matter(system);
+        SimTK::GeneralForceSubsystem forces(system);
+        BeamSubsystem beams(system);
+        MobilizedBody::Free body(
+            matter.Ground(), Transform(),
+            SimTK::Body::Rigid(SimTK::MassProperties(2, Vec3(0), SimTK::Inertia(0.3, 0.4, 0.5))),
+            Transform());
+        BeamOptions o;
+        o.length = 1.0;
+        o.numElements = 3;
+        o.rangeLimit = std::numeric_limits<double>::infinity(); // large motion on purpose
+        o.outOfPlaneBending = true;
+        o.torsion = true;
+        Beam beam(beams, body, Transform(Vec3(0.2, 0, 0)), softStrip(), o);
+        const Vec3 F(0.3, -0.2, 0.1);
+        if (external) {
+            BeamLoad::point(beams, beam, 0.7, F);
+        } else {
+            BeamLoad::point(beams, beam, 0.3, Vec3(0), Vec3(0.2, 0.1, 0.5));
+            BeamLoad::point(beams, beam, 0.9, Vec3(0), Vec3(-0.2, -0.1, -0.5));
+            BeamLoad::point(beams, beam, 0.6, Vec3(1, 2, 3), Vec3(0), LoadFrame::Section);
+            BeamLoad::point(beams, beam, 0.6, Vec3(-1, -2, -3), Vec3(0), LoadFrame::Section);
+        }
+        State s = system.realizeTopology();
+        body.setUToFitAngularVelocity(s, Vec3(0.3, -0.5, 1.0));
+        SimTK::RungeKuttaMersonIntegrator integ(system);
+        integ.setAccuracy(1e-10);
+        SimTK::TimeStepper ts(system, integ);
+        ts.initialize(s);
+        const SpatialVec P0 = test::totalMomentum(matter, beams, ts.getState());
+        ts.stepTo(1.0);
+        const SpatialVec P1 = test::totalMomentum(matter, beams, ts.getState());
+        if (external) {
+            EXPECT_LT((P1[1] - P0[1] - F * 1.0).norm(), 1e-8) << "linear momentum";
+        } else {
+            EXPECT_LT((P1[0] - P0[0]).norm(), 1e-8) << "angular momentum";
+            EXPECT_LT((P1[1] - P0[1]).norm(), 1e-8) << "linear momentum";
+        }
+    }
+}
+
+// A per-section callback that reimplements the built-in linear air drag
+// (force -beta1 v per unit length, v the absolute velocity) gives the same
+// trajectory to round-off: a fixed-step run, so that no step choice can
+// differ. The TLM's drag is exactly the callback's; four Gauss points make
+// the quadrature exact for the cubic velocity field.
+TEST(BeamLoadCallback, ReimplementedAirDragGivesTheBuiltInTrajectory) {
+    auto run = [](bool builtin) {
+        BeamOptions o;
+        o.length = 1.8;
+        o.numElements = 6;
+        o.model = DeformationModel::TLM;
+        o.rangeLimit = std::numeric_limits<double>::infinity(); // a large initial shape
+        const double beta = 0.3;
+        if (builtin)
+            o.linearDrag = beta;
+        test::PinnedHubModel m(1.16, 0.121, test::example2Section(), o);
+        if (!builtin) {
+            LoadQuadrature q;
+            q.points = 4;
+            BeamLoad::distributed(
+                m.beams, *m.beam,
+                [beta](const State&, const SectionKinematics& k) {
+                    return LoadValue{-beta * k.velocity, Vec3(0)};
+                },
+                LoadFrame::Ground, 0, std::numeric_limits<double>::quiet_NaN(), q);
+        }
+        State s = m.system.realizeTopology();
+        m.hub.setRate(s, 3.473);
+        m.beam->setQ(s, toSimTK(m.beam->getModel().staticTipLoadShape(-0.2)));
+        SimTK::RungeKuttaMersonIntegrator integ(m.system);
+        integ.setFixedStepSize(1e-3);
+        SimTK::TimeStepper ts(m.system, integ);
+        ts.initialize(s);
+        std::vector<double> tip, rate;
+        for (int k = 1; k <= 50; ++k) {
+            ts.stepTo(0.01 * k);
+            m.system.realize(ts.getState(), Stage::Position);
+            tip.push_back(m.beam->getTipDeflection(ts.getState()));
+            rate.push_back(m.hub.getRate(ts.getState()));
+        }
+        return std::make_pair(tip, rate);
+    };
+    const auto a = run(true), b = run(false);
+    EXPECT_LT(test::maxDifference(a.first, b.first), 1e-12);
+    EXPECT_LT(test::maxDifference(a.second, b.second), 1e-11);
+    // The drag matters: without it the trajectory differs by far more.
+    EXPECT_GT(test::maxAbs(a.first), 0.1);
+}
+
+// A Winkler foundation of stiffness k (force -k u_y per unit length, a
+// callback) raises every omega^2 of a uniform clamped beam by k / rho A
+// exactly: K + k M/rho against M, the modes unchanged.
+TEST(BeamLoadCallback, WinklerFoundationRaisesEverySquaredFrequencyByKOverRhoA) {
+    const BeamSection sec = steelStrip();
+    const double kw = 3000.0; // N/m per m
+    auto frequencies = [&](bool foundation) {
+        BeamOptions o = cantileverOptions(6, false);
+        Cantilever c(sec, o);
+        if (foundation) {
+            LoadQuadrature q;
+            q.points = 4; // N2 N2 has degree 6
+            BeamLoad::distributed(
+                c.beams, *c.beam,
+                [kw](const State&, const SectionKinematics& k) {
+                    return LoadValue{Vec3(0, -kw * k.X_GS.p()[1], 0), Vec3(0)};
+                },
+                LoadFrame::Ground, 0, std::numeric_limits<double>::quiet_NaN(), q);
+        }
+        State s = c.system.realizeTopology();
+        const ModalAnalysis modes = analyzeModes(c.system, s);
+        std::vector<double> w2;
+        for (const Mode& m : modes.modes())
+            w2.push_back(m.naturalFrequency * m.naturalFrequency);
+        std::sort(w2.begin(), w2.end());
+        return w2;
+    };
+    const std::vector<double> bare = frequencies(false), founded = frequencies(true);
+    ASSERT_EQ(bare.size(), founded.size());
+    ASSERT_GE(bare.size(), 4u);
+    const double shift = kw / sec.massPerLength;
+    for (std::size_t i = 0; i < 4; ++i)
+        EXPECT_NEAR(founded[i] - bare[i], shift, 1e-6 * founded[i]) << "mode " << i;
+}
+
+// The amplitude is a State variable: an input of the linearization (B's
+// column), whose static gain -C A^-1 B is the tip deflection of the load,
+// P L^3 / 3 EI.
+TEST(BeamLoadAmplitude, IsAStateVariableAndALinearizationInput) {
+    const BeamSection sec = steelStrip();
+    BeamOptions o = cantileverOptions(4, false);
+    Cantilever c(sec, o);
+    const double P = 2.0, L = o.length;
+    const BeamLoad tip = BeamLoad::point(c.beams, *c.beam, L, Vec3(0, P, 0));
+    State s = c.system.realizeTopology();
+    tip.setAmplitude(s, 0.0);
+    EXPECT_EQ(tip.getAmplitude(s), 0.0);
+    c.system.realize(s, Stage::Dynamics);
+    EXPECT_EQ(tip.calcResultantInGround(s)[1].norm(), 0.0);
+    LinearOutput deflection{"tip deflection", "m",
+                            [&c](const State& st) { return c.beam->getTipDeflection(st); }};
+    const LinearModel lin = linearize(c.system, s, LinearizationOptions(),
+                                      {LinearInput::beamLoad(tip, "tip load")}, {deflection});
+    const Eigen::MatrixXd gain = -lin.C() * lin.A().partialPivLu().solve(lin.B());
+    const double exact = P * L * L * L / (3 * sec.bendingStiffness);
+    EXPECT_NEAR(gain(0, 0), exact, 1e-6 * exact);
+    // And the amplitude scales the static solution.
+    tip.setAmplitude(s, 0.5);
+    c.beams.solveStaticEquilibrium(s);
+    c.system.realize(s, Stage::Position);
+    EXPECT_NEAR(c.beam->getTipDeflection(s), 0.5 * exact, 1e-10 * exact);
+}
+
+// Directions: on a base turned by 90 degrees about z, a Root-frame load
+// bends the beam as in its own frame; the same components in Ground pull
+// along the beam (no bending); a small follower force bends it like the
+// dead one to second order.
+TEST(BeamLoadFrames, RootGroundAndSectionDirections) {
+    const BeamSection sec = steelStrip();
+    auto tipDeflection = [&](LoadFrame frame, double P) {
+        BeamOptions o = cantileverOptions(4, false);
+        o.model = DeformationModel::CCM;
+        SimTK::MultibodySystem system;
+        SimTK::SimbodyMatterSubsystem matter(system);
+        SimTK::GeneralForceSubsystem forces(system);
+        BeamSubsystem beams(system);
+        MobilizedBody::Weld base(
+            matter.Ground(), Transform(SimTK::Rotation(M_PI / 2, SimTK::ZAxis)),
+            SimTK::Body::Rigid(SimTK::MassProperties(1, Vec3(0), SimTK::Inertia(1))), Transform());
+        Beam beam(beams, base, Transform(), sec, o);
+        BeamLoad::point(beams, beam, o.length, Vec3(0, P, 0), Vec3(0), frame);
+        State s = system.realizeTopology();
+        beams.solveStaticEquilibrium(s);
+        system.realize(s, Stage::Position);
+        return beam.getTipDeflection(s);
+    };
+    const double L = 1.5, P = 1e-3, exact = P * L * L * L / (3 * sec.bendingStiffness);
+    EXPECT_NEAR(tipDeflection(LoadFrame::Root, P), exact, 1e-8 * exact);
+    EXPECT_NEAR(tipDeflection(LoadFrame::Ground, P), 0, 1e-12 * exact); // along the beam
+    EXPECT_NEAR(tipDeflection(LoadFrame::Section, P), exact, 1e-8 * exact);
+    // At a tip slope of 0.1 rad the follower force has turned with the
+    // section: a different load.
+    const double big = 0.1 * 2 * sec.bendingStiffness / (L * L);
+    const double dead = tipDeflection(LoadFrame::Root, big);
+    const double follower = tipDeflection(LoadFrame::Section, big);
+    EXPECT_GT(std::abs(follower - dead), 1e-3 * dead);
+}
+
+// Floating frames, a point load on a junction, child beams and modal beams:
+// every way of building the same cantilever gives its closed forms.
+TEST(BeamLoadStructures, SplitChildAndModalBeamsCarryTheLoadsExactly) {
+    const BeamSection sec = steelStrip();
+    const double L = 1.5, P = 1e-3, w = 2e-3;
+    const double EI = sec.bendingStiffness, L3 = L * L * L;
+    const double tipExact = P * L3 / (3 * EI) + w * L3 * L / (8 * EI);
+    // The deflection at the junction x = L/2 under the same loads.
+    const double a = 0.5 * L;
+    const double midExact = P * a * a * (3 * L - a) / (6 * EI) +
+                            w * a * a * (6 * L * L - 4 * L * a + a * a) / (24 * EI);
+    BeamOptions o = cantileverOptions(8, false);
+    o.model = DeformationModel::CCM; // small loads: linear to (w/L)^2 ~ 1e-10
+    for (int variant = 0; variant < 3; ++variant) {
+        SimTK::MultibodySystem system;
+        SimTK::SimbodyMatterSubsystem matter(system);
+        SimTK::GeneralForceSubsystem forces(system);
+        BeamSubsystem beams(system);
+        MobilizedBody::Weld base(
+            matter.Ground(), Transform(),
+            SimTK::Body::Rigid(SimTK::MassProperties(1, Vec3(0), SimTK::Inertia(1))), Transform());
+        BeamOptions v = o;
+        const char* name = "";
+        std::unique_ptr<Beam> beam, child;
+        if (variant == 0) {
+            name = "two floating frames, a point load on the junction";
+            v.floatingFrames = 2;
+            beam = std::make_unique<Beam>(beams, base, Transform(), sec, v);
+            BeamLoad::point(beams, *beam, L, Vec3(0, P, 0));
+            BeamLoad::distributed(beams, *beam, Vec3(0, w, 0));
+            BeamLoad::point(beams, *beam, a, Vec3(0, 0, 0)); // nothing, on the junction
+        } else if (variant == 1) {
+            name = "a child beam clamped to the parent's tip";
+            v.length = a;
+            v.numElements = 4;
+            beam = std::make_unique<Beam>(beams, base, Transform(), sec, v);
+            child = std::make_unique<Beam>(beams, *beam, a, SimTK::Rotation(), sec, v);
+            BeamLoad::point(beams, *child, a, Vec3(0, P, 0));
+            BeamLoad::distributed(beams, *beam, Vec3(0, w, 0));
+            BeamLoad::distributed(beams, *child, Vec3(0, w, 0));
+        } else {
+            name = "a modal beam with every mode";
+            v.modal.enabled = true;
+            v.modal.numModes = 2 * v.numElements;
+            beam = std::make_unique<Beam>(beams, base, Transform(), sec, v);
+            BeamLoad::point(beams, *beam, L, Vec3(0, P, 0));
+            BeamLoad::distributed(beams, *beam, Vec3(0, w, 0));
+        }
+        State s = system.realizeTopology();
+        beams.solveStaticEquilibrium(s);
+        system.realize(s, Stage::Acceleration);
+        const Beam& tipBeam = child ? *child : *beam;
+        const double tip = tipBeam.findPointLocationInGround(s, tipBeam.getLength())[1];
+        const double mid = beam->findPointLocationInGround(s, a)[1];
+        EXPECT_NEAR(tip, tipExact, 1e-8 * tipExact) << name;
+        EXPECT_NEAR(mid, midExact, 1e-8 * midExact) << name;
+        // The root reaction carries the whole load.
+        EXPECT_NEAR(beam->calcRootReaction(s)[1][1], P + w * L, 1e-9 * (P + w * L)) << name;
     }
 }

@@ -216,6 +216,15 @@ LinearInput LinearInput::stationForce(const SimTK::Force::DiscreteForces& forces
     return in;
 }
 
+LinearInput LinearInput::beamLoad(const BeamLoad& load, std::string name) {
+    LinearInput in;
+    in.name = std::move(name);
+    in.unit = "1 (amplitude of the load)";
+    const BeamLoad l = load;
+    in.apply = [l](State& s, double value) { l.setAmplitude(s, l.getAmplitude(s) + value); };
+    return in;
+}
+
 Eigen::MatrixXcd LinearModel::frequencyResponse(double omega) const {
     const Eigen::Index n = A_.rows();
     const Eigen::MatrixXcd sI =

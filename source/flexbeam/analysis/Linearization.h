@@ -33,6 +33,8 @@ relativeStep deflection scales (BeamOptions::deflectionScale, 1 % of L by
 default), its rate by that times the beam's first clamped frequency, a rigid
 coordinate by rigidStep (rad or m). */
 
+#include "flexbeam/simbody/BeamLoad.h"
+
 #include <Eigen/Core>
 #include <Simbody.h>
 #include <functional>
@@ -86,6 +88,11 @@ struct LinearInput {
                                     const SimTK::MobilizedBody& body,
                                     const SimTK::Vec3& station, const SimTK::Vec3& direction,
                                     std::string name);
+    /** The amplitude of a load along a beam (BeamLoad::setAmplitude(),
+    dimensionless: 1 is the load as defined), added to the operating
+    point's: B's column is the response to the load itself per unit of
+    amplitude. Needs no DiscreteForces element. */
+    static LinearInput beamLoad(const BeamLoad& load, std::string name);
 };
 
 /** One output of the linear model: any quantity of the State (realized
