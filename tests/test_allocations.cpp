@@ -46,7 +46,7 @@ namespace {
 // Heap blocks allocated by one realization through Stage::Acceleration of
 // a hub beam (n elements, @p modes modes, @p frames floating frames) after a
 // change of time, in steady use (the second such realization).
-long allocationsPerEvaluation(int n, int modes, int frames) {
+long allocationsPerEvaluation(int n, int modes, int frames, bool loads = false) {
     BeamOptions o;
     o.length = 0.5;
     o.numElements = n;
@@ -58,6 +58,19 @@ long allocationsPerEvaluation(int n, int modes, int frames) {
         o.modal.numModes = modes;
     }
     test::PinnedHubModel m(7.845e-4, 0.05, test::example1Section(), o);
+    if (loads) {
+        // A dead tip force, a follower distributed load and a callback:
+        // their stations grow with the mesh, their allocations must not.
+        BeamLoad::point(m.beams, *m.beam, o.length, SimTK::Vec3(0, -0.1, 0));
+        BeamLoad::distributed(m.beams, *m.beam, SimTK::Vec3(0, 0.2, 0), SimTK::Vec3(0),
+                              LoadFrame::Section);
+        BeamLoad::distributed(
+            m.beams, *m.beam,
+            [](const SimTK::State&, const SectionKinematics& k) {
+                return LoadValue{-0.01 * k.velocity, SimTK::Vec3(0)};
+            },
+            LoadFrame::Ground);
+    }
     SimTK::State s = m.system.realizeTopology();
     m.hub.setRate(s, 2.0);
     const Eigen::VectorXd q = Eigen::VectorXd::Constant(m.beam->getNumCoordinates(), 1e-3);
@@ -87,11 +100,14 @@ TEST(Allocations, PerEvaluationDoNotGrowWithTheMesh) {
     struct Case {
         int modes, frames;
         const char* name;
+        bool loads;
     };
-    for (const Case& c : {Case{0, 1, "FE"}, Case{3, 1, "3 modes"}, Case{0, 4, "4 FE pieces"},
-                          Case{2, 4, "4 pieces x 2 modes"}}) {
-        const long coarse = allocationsPerEvaluation(8, c.modes, c.frames);
-        const long fine = allocationsPerEvaluation(32, c.modes, c.frames);
+    for (const Case& c : {Case{0, 1, "FE", false}, Case{3, 1, "3 modes", false},
+                          Case{0, 4, "4 FE pieces", false}, Case{2, 4, "4 pieces x 2 modes", false},
+                          Case{0, 1, "FE, beam loads", true}, Case{3, 1, "3 modes, beam loads", true},
+                          Case{0, 4, "4 pieces, beam loads", true}}) {
+        const long coarse = allocationsPerEvaluation(8, c.modes, c.frames, c.loads);
+        const long fine = allocationsPerEvaluation(32, c.modes, c.frames, c.loads);
         std::printf("%-20s heap blocks per evaluation: n = 8: %ld, n = 32: %ld\n", c.name, coarse,
                     fine);
         EXPECT_EQ(coarse, fine) << c.name;
