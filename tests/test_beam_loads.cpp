@@ -634,3 +634,28 @@ TEST(BeamLoadStructures, SplitChildAndModalBeamsCarryTheLoadsExactly) {
         EXPECT_NEAR(beam->calcRootReaction(s)[1][1], P + w * L, 1e-9 * (P + w * L)) << name;
     }
 }
+
+// A planar beam is rigid out of its plane: a load along z_F reaches the
+// hub but does not bend it, and the beam says so once; an in-plane load or
+// a beam that bends out of its plane is not warned about.
+TEST(BeamLoadIndicators, LoadsNormalToAPlanarBeamAreWarnedOnce) {
+    auto warnings = [](bool threeD, const Vec3& force) {
+        BeamOptions o = cantileverOptions(4, threeD);
+        Cantilever c(steelStrip(), o);
+        BeamLoad::point(c.beams, *c.beam, o.length, force);
+        testing::internal::CaptureStderr();
+        State s = c.system.realizeTopology();
+        c.beams.solveStaticEquilibrium(s);
+        c.system.realize(s, Stage::Report);
+        c.system.realize(s, Stage::Report);
+        const std::string err = testing::internal::GetCapturedStderr();
+        int count = 0;
+        for (std::size_t at = err.find("BeamLoad"); at != std::string::npos;
+             at = err.find("BeamLoad", at + 1))
+            ++count;
+        return count;
+    };
+    EXPECT_EQ(warnings(false, Vec3(0, 1, 2)), 1);
+    EXPECT_EQ(warnings(false, Vec3(0, 1, 0)), 0);
+    EXPECT_EQ(warnings(true, Vec3(0, 1, 2)), 0);
+}

@@ -261,7 +261,14 @@ public:
     the largest in-plane one (0 for a beam that bends out of plane;
     infinity for a normal load without an in-plane one). Stage::Acceleration. */
     double outOfPlaneLoadShare(const SimTK::State& s, int b, double& normal) const;
-    /** Warns once per planar beam whose outOfPlaneLoadShare() exceeds
+    /** For a planar beam, the loads along it (BeamLoad) as applied in @p s
+    (Stage::Dynamics): @p normal their force normal to the plane plus their
+    moment about in-plane axes over the beam's length (N), and the ratio of
+    it to the in-plane part (0 without loads or for a beam that bends out
+    of plane; infinity for a normal load without an in-plane one). */
+    double appliedOutOfPlaneShare(const SimTK::State& s, int b, double& normal) const;
+    /** Warns once per planar beam whose outOfPlaneLoadShare() or
+    appliedOutOfPlaneShare() exceeds
     BeamOptions::outOfPlaneLoadShare (called by checkRange()). */
     void checkLoadPlane(const SimTK::State& s, int b, bool accepted, bool statics) const;
     std::string rangeWarning(const SimTK::State& s, int b, double rotation,
