@@ -19,6 +19,7 @@ struct Collector : SimTK::DecorativeGeometryImplementation {
     std::vector<Tube> tubes;
     std::vector<std::pair<SimTK::Vec3, SimTK::Vec3>> spheres; // (centre, colour)
     std::vector<std::pair<SimTK::Vec3, SimTK::Vec3>> lines;
+    std::vector<std::pair<SimTK::Vec3, SimTK::Vec3>> arrows; // (start, end), body frame
     void implementCylinderGeometry(const SimTK::DecorativeCylinder& c) override {
         const SimTK::Transform& X = c.getTransform();
         const SimTK::Vec3 half = X.R() * SimTK::Vec3(0, c.getHalfHeight(), 0);
@@ -40,7 +41,9 @@ struct Collector : SimTK::DecorativeGeometryImplementation {
     void implementMeshGeometry(const SimTK::DecorativeMesh&) override {}
     void implementMeshFileGeometry(const SimTK::DecorativeMeshFile&) override {}
     void implementTorusGeometry(const SimTK::DecorativeTorus&) override {}
-    void implementArrowGeometry(const SimTK::DecorativeArrow&) override {}
+    void implementArrowGeometry(const SimTK::DecorativeArrow& a) override {
+        arrows.emplace_back(a.getStartPoint(), a.getEndPoint());
+    }
     void implementConeGeometry(const SimTK::DecorativeCone&) override {}
 };
 
@@ -187,6 +190,44 @@ TEST(Decorations, CarriedBodiesAreDrawnAtTheirSections) {
     EXPECT_EQ(found, 1);
 }
 
+// Loads along the beam are drawn as arrows (BeamDrawing::loadScale) from
+// their stations' centroids: one per station, scale times the force it
+// applies; not at all by default.
+TEST(Decorations, BeamLoadsAreArrowsAtTheirStations) {
+    for (double scale : {0.0, 0.05}) {
+        test::PinnedHubModel m(1.16, 0.121, test::example2Section(), [] {
+            BeamOptions o;
+            o.length = 1.8;
+            o.numElements = 3;
+            return o;
+        }());
+        BeamLoad::point(m.beams, *m.beam, 1.8, SimTK::Vec3(0, -2, 0));
+        BeamLoad::distributed(m.beams, *m.beam, SimTK::Vec3(0, 1, 0), SimTK::Vec3(0),
+                              LoadFrame::Section, 0.6, 1.8);
+        BeamDrawing d;
+        d.loadScale = scale;
+        m.beams.setDrawing(d);
+        SimTK::State s = m.system.realizeTopology();
+        m.hub.setAngle(s, 0.4);
+        m.beam->setQ(s, toSimTK(m.beam->getModel().staticTipLoadShape(0.2)));
+        m.system.realize(s, SimTK::Stage::Dynamics);
+        const Collector c = draw(m.system, s);
+        if (scale == 0) {
+            EXPECT_TRUE(c.arrows.empty());
+            continue;
+        }
+        // 1 + 2 elements x 3 Gauss points.
+        ASSERT_EQ(c.arrows.size(), 7u);
+        const SimTK::Transform& X_GB = m.hub.getBodyTransform(s);
+        const auto& [start, end] = c.arrows.front(); // sorted by station: the first Gauss point
+        (void)start;
+        const auto& [tipStart, tipEnd] = c.arrows.back();
+        EXPECT_LT((X_GB * tipStart - m.beam->findPointLocationInGround(s, 1.8)).norm(), 1e-12);
+        EXPECT_LT((X_GB.R() * (tipEnd - tipStart) - scale * SimTK::Vec3(0, -2, 0)).norm(), 1e-12);
+        EXPECT_GT((end - start).norm(), 0);
+    }
+}
+
 TEST(Decorations, BadDrawingSettingsAreRejectedWithTheRule) {
     Scene sc;
     auto rejects = [&](BeamDrawing d, const std::string& what) {
@@ -209,4 +250,7 @@ TEST(Decorations, BadDrawingSettingsAreRejectedWithTheRule) {
     d = BeamDrawing();
     d.color = SimTK::Vec3(0.2, 1.5, 0);
     rejects(d, "BeamDrawing.color component must lie in [0, 1], got 1.5");
+    d = BeamDrawing();
+    d.loadScale = -1;
+    rejects(d, "BeamDrawing.loadScale must be non-negative");
 }

@@ -129,6 +129,8 @@ void BeamSubsystem::setDrawing(const BeamDrawing& d) {
     for (int i = 0; i < 3; ++i)
         if (!(d.color[i] >= 0 && d.color[i] <= 1))
             reject("color component", d.color[i], "lie in [0, 1]");
+    if (!(std::isfinite(d.loadScale) && d.loadScale >= 0))
+        reject("loadScale", d.loadScale, "be non-negative and finite (m/N; 0: not drawn)");
     updGuts().setDrawing(d);
 }
 const BeamDrawing& BeamSubsystem::getDrawing() const {
@@ -641,6 +643,16 @@ int BeamSubsystem::Guts::calcDecorativeGeometryAndAppendImpl(
                                    .setBodyId(body)
                                    .setTransform(drawn(c.station))
                                    .setColor(Vec3(0.95, 0.6, 0.1)));
+        // The loads along the beam as applied at this State's Dynamics stage.
+        if (d.loadScale > 0 && numLoads() > 0 && getStage(s) >= Stage::Dynamics)
+            for (const StationLoad& l : dynamicsCache(s).beams[b].loadEvaluation.loads) {
+                const Vec3 f = X_BF.R() * toSimTK(l.force);
+                const Vec3 start = drawn(l.station);
+                if (f.norm() > 0)
+                    geometry.push_back(SimTK::DecorativeArrow(start, start + d.loadScale * f)
+                                           .setBodyId(body)
+                                           .setColor(Vec3(0.85, 0.1, 0.6)));
+            }
     }
     return 0;
 }

@@ -35,6 +35,13 @@ struct BeamDrawing {
     double curvatureScale = std::numeric_limits<double>::quiet_NaN();
     /** Tube colour (RGB in [0, 1]) when not coloured by curvature. */
     SimTK::Vec3 color{0.1, 0.3, 0.9};
+    /** Draw the loads along the beams (BeamLoad) as arrows from the drawn
+    centroid of their stations, m per N (>= 0; 0, the default: not drawn):
+    a point load's force, and for a distributed load the force that each
+    quadrature point applies (its value per length times the length it
+    stands for). Moments are not drawn. Only a State realized to
+    Stage::Dynamics has them (a Visualizer report has). */
+    double loadScale = 0;
 };
 
 /** A SimTK::ForceSubsystem holding flexible beams (see flexbeam::Beam).
