@@ -659,3 +659,33 @@ TEST(BeamLoadIndicators, LoadsNormalToAPlanarBeamAreWarnedOnce) {
     EXPECT_EQ(warnings(false, Vec3(0, 1, 0)), 0);
     EXPECT_EQ(warnings(true, Vec3(0, 1, 2)), 0);
 }
+
+// Histories: a load's power and the root moment it causes are channels.
+TEST(BeamLoadHistories, PowerAndSectionLoadChannelsSeeTheLoads) {
+    BeamOptions o;
+    o.length = 1.2;
+    o.numElements = 4;
+    SpinningHub m(softStrip(), o);
+    const BeamLoad tip = BeamLoad::point(m.beams, *m.beam, 1.2, Vec3(0, -1.5, 0));
+    HistoryRecorder r(m.system);
+    r.setSampleTimes({0.0, 0.3});
+    const int power = r.addLoadPower(tip);
+    const int moment = r.addSectionLoad(*m.beam, 0.0, 5, "root_moment");
+    State s = m.system.realizeTopology();
+    m.hub.setRate(s, 1.0);
+    auto integ = makeIntegrator("RungeKuttaMerson", m.system);
+    integ->setAccuracy(1e-8);
+    integ->initialize(s);
+    r.run(*integ, 0.3);
+    const State& end = integ->getState();
+    m.system.realize(end, Stage::Acceleration);
+    ASSERT_EQ(r.getValues(power).size(), 2u);
+    EXPECT_EQ(r.getValues(power)[1], tip.calcPower(end));
+    EXPECT_NE(r.getValues(power)[1], 0.0);
+    EXPECT_EQ(r.getValues(moment)[1], m.beam->calcSectionLoads(end, 0.0).Mz);
+    // Released undeformed, the beam starts to bend under the load: the
+    // root moment grows towards the static -1.5 N x 1.2 m (about -0.7 N m
+    // after 0.3 s, a seventh of the first period), from nearly nothing.
+    EXPECT_LT(std::abs(r.getValues(moment)[0]), 0.01);
+    EXPECT_LT(r.getValues(moment)[1], -0.2);
+}

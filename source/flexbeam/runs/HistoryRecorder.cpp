@@ -171,6 +171,10 @@ int HistoryRecorder::addSectionLoad(const Beam& b, double x, int component, std:
                           return v[component];
                       });
 }
+int HistoryRecorder::addLoadPower(const BeamLoad& load, std::string name) {
+    return addChannel(std::move(name), "W",
+                      [load](const State& s) { return load.calcPower(s); });
+}
 int HistoryRecorder::addTotalEnergy(const SimTK::MultibodySystem& system,
                                     const BeamSubsystem& beams, std::string name) {
     return addChannel(std::move(name), "J", [&system, &beams](const State& s) {

@@ -7,6 +7,7 @@ steps by cubic Hermite interpolation, without copying a State and without
 shortening a step. */
 
 #include "flexbeam/model/SectionLoads.h"
+#include "flexbeam/simbody/BeamLoad.h"
 
 #include <SimTKcommon.h>
 #include <functional>
@@ -140,6 +141,9 @@ public:
     N m]; no rate (linear between step ends). */
     int addSectionLoad(const Beam& beam, double x, int component, std::string name,
                        SectionLoadMethod method = SectionLoadMethod::ForceSummation);
+    /** BeamLoad::calcPower() of @p load [W]; no rate. Its work is the
+    integral: a BeamLoadPower Measure with Measure::Integrate. */
+    int addLoadPower(const BeamLoad& load, std::string name = "load_power");
     /** Total mechanical energy: matter kinetic + beams' kinetic + every
     subsystem's potential energy [J]; no rate (linear between step ends). */
     int addTotalEnergy(const SimTK::MultibodySystem& system, const BeamSubsystem& beams,
