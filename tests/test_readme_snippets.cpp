@@ -175,6 +175,51 @@ TEST(ReadmeSnippets, SectionLoads) {
     EXPECT_GE(p.stress, sigma * (1 - 1e-12));
 }
 
+TEST(ReadmeSnippets, BeamLoads) {
+    Scene sc;
+    MultibodySystem& system = sc.system;
+    flexbeam::BeamSubsystem beams(system);
+    flexbeam::BeamSection section{0.69167, 0, 8.978};
+    flexbeam::BeamOptions options;
+    options.length = 1.8;
+    flexbeam::Beam beam(beams, sc.hub, Transform(), section, options);
+    // [readme beam_loads]
+    using flexbeam::BeamLoad;
+    using flexbeam::LoadFrame;
+    // A dead tip force (Ground's axes, N) and a follower end moment (N m),
+    // which turns with the tip section.
+    BeamLoad tip = BeamLoad::point(beams, beam, 1.8, Vec3(0, -2.0, 0));
+    BeamLoad::point(beams, beam, 1.8, Vec3(0), Vec3(0, 0, 0.5), LoadFrame::Section);
+    // A uniform load along the beam's y_F on [0.6 m, L], N/m; a table, linear between stations.
+    BeamLoad::distributed(beams, beam, Vec3(0, 0.5, 0), Vec3(0), LoadFrame::Root, 0.6);
+    BeamLoad::table(beams, beam, {0.0, 0.9, 1.8}, {Vec3(0), Vec3(0, 0.3, 0), Vec3(0, 0.1, 0)});
+    // Drag from the section's motion in a wind, per unit length, in Ground.
+    const Vec3 wind(0, 5.0, 0);
+    BeamLoad::distributed(beams, beam,
+        [wind](const SimTK::State&, const flexbeam::SectionKinematics& k) {
+            const Vec3 v = wind - k.velocity;             // air past the section, m/s
+            const double rho = 1.225, chord = 0.05, cd = 1.2;
+            return flexbeam::LoadValue{0.5 * rho * chord * cd * v.norm() * v, Vec3(0)};
+        },
+        LoadFrame::Ground);
+    // The work of all loads, for an energy budget.
+    flexbeam::BeamLoadPower power(beams);
+    SimTK::Measure::Integrate work(beams, power, SimTK::Measure::Zero());
+
+    State state = system.realizeTopology();
+    tip.setAmplitude(state, 0.5);                         // half the tip force in this State
+    // [/readme]
+    system.realize(state, SimTK::Stage::Dynamics);
+    EXPECT_LT((tip.calcResultantInGround(state)[1] - Vec3(0, -1.0, 0)).norm(), 1e-15);
+    EXPECT_EQ(tip.getNumStations(), 1);
+    // The hub at rest in a wind: the drag does no work yet, nor does any load.
+    EXPECT_EQ(power.getValue(state), 0.0);
+    sc.hub.setRate(state, 1.0);
+    system.realize(state, SimTK::Stage::Dynamics);
+    EXPECT_NE(power.getValue(state), 0.0);
+    EXPECT_EQ(work.getValue(state), 0.0);
+}
+
 TEST(ReadmeSnippets, Visualizer) {
     unsetenv("DISPLAY"); // the snippet must also work where there is none
     Scene sc;

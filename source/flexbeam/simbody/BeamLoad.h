@@ -27,10 +27,13 @@ beam; its work is path-dependent).
 Quadrature of distributed loads. The span [from, to] is cut at the beam's
 nodes (every piece's, if the beam is split into floating frames) and at the
 load's breaks; each interval gets an N-point Gauss-Legendre rule (N = 3 by
-default, 1 to 5): exact for a load of polynomial degree <= 2N - 4 along an
-element (2 N - 1 minus the Hermite cubics' 3). With N = 3 a linearly
-varying load is integrated exactly, so the consistent nodal loads of a
-uniform or linear load are exact. A per-section function is called once per
+default, 1 to 5), exact for polynomials of degree 2N - 1: a transverse load
+of degree <= 2N - 4 along an element (against the Hermite cubics; quadratic
+for N = 3), a moment of degree <= 2N - 3, and an axial load, which works
+through the foreshortening (degree 5 in the element), of degree
+<= 2N - 6 (a constant for N = 3). A load that depends on the section's
+cubic displacement or velocity field (a foundation, drag) needs N = 4. A
+per-section function is called once per
 quadrature point per evaluation of the right-hand side: its cost is the
 user's times that number, plus a measured overhead per point (README, "Loads
 on the beam").
@@ -66,8 +69,8 @@ enum class LoadFrame {
 unit length, N/m and N m/m), in the load's LoadFrame. The force acts at the
 deformed centroid of the section. */
 struct LoadValue {
-    SimTK::Vec3 force = SimTK::Vec3(0);
-    SimTK::Vec3 moment = SimTK::Vec3(0);
+    SimTK::Vec3 force = SimTK::Vec3(0);  ///< N (point) or N/m (distributed)
+    SimTK::Vec3 moment = SimTK::Vec3(0); ///< N m (point) or N m/m (distributed)
 };
 
 /** What a load function sees of the section where it acts, all in Ground. */
