@@ -689,3 +689,48 @@ TEST(BeamLoadHistories, PowerAndSectionLoadChannelsSeeTheLoads) {
     EXPECT_LT(std::abs(r.getValues(moment)[0]), 0.01);
     EXPECT_LT(r.getValues(moment)[1], -0.2);
 }
+
+// Section loads under a tip load: the force summation (which counts the
+// load beyond the cut) and the displacement method (EI w'', exact for the
+// cubic deflection of a tip load) agree at every node. They differ by
+// terms of second order in the deflection (the force summation takes the
+// deformed geometry and section frames): a small load keeps those below
+// 1e-9.
+TEST(BeamLoadSectionLoads, BothMethodsAgreeUnderATipLoad) {
+    const BeamSection sec = steelStrip();
+    BeamOptions o = cantileverOptions(4, true);
+    Cantilever c(sec, o);
+    const double P = 2e-5, Q = 1e-5, L = o.length;
+    BeamLoad::point(c.beams, *c.beam, L, Vec3(0, P, Q));
+    const State s = c.solve();
+    for (double x : c.beam->getModel().nodes()) {
+        if (x == L)
+            continue; // beyond the last node nothing is left outboard
+        const SectionLoads f = c.beam->calcSectionLoads(s, x, SectionLoadMethod::ForceSummation);
+        const SectionLoads d = c.beam->calcSectionLoads(s, x, SectionLoadMethod::Displacement);
+        EXPECT_NEAR(f.Mz, P * (L - x), 1e-9 * P * L) << "x = " << x;
+        EXPECT_NEAR(d.Mz, f.Mz, 1e-9 * P * L) << "x = " << x;
+        EXPECT_NEAR(d.My, f.My, 1e-9 * Q * L) << "x = " << x;
+        EXPECT_NEAR(d.Vy, f.Vy, 1e-9 * P) << "x = " << x;
+        EXPECT_NEAR(d.Vz, f.Vz, 1e-9 * Q) << "x = " << x;
+    }
+}
+
+// The steady-state solve sees the loads: a blade spinning slowly (a Motion)
+// under a uniform load along y_F deflects as the static cantilever does,
+// w L^4 / 8 EI, up to the centrifugal stiffening of its slow spin.
+TEST(BeamLoadSteadyState, ASlowlySpinningBladeDeflectsUnderItsLoad) {
+    const BeamSection sec = steelStrip();
+    BeamOptions o = cantileverOptions(4, false);
+    o.model = DeformationModel::CCM;
+    SpinningHub m(sec, o);
+    const double w = 1e-3, Omega = 1e-3, L = o.length;
+    SimTK::Motion::Steady(m.hub, Omega);
+    BeamLoad::distributed(m.beams, *m.beam, Vec3(0, w, 0), Vec3(0), LoadFrame::Root);
+    State s = m.system.realizeTopology();
+    m.beams.solveSteadyState(s);
+    m.system.realize(s, Stage::Position);
+    const double exact = w * L * L * L * L / (8 * sec.bendingStiffness);
+    // Omega^2 rho L^4 / EI ~ 1e-7: the stiffening is below the tolerance.
+    EXPECT_NEAR(m.beam->getTipDeflection(s), exact, 1e-6 * exact);
+}

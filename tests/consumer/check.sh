@@ -8,10 +8,6 @@ set -euo pipefail
 build="$1"; src="$2"; flags="${3:-}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-cmake --install "$build" --prefix "$work/prefix" > /dev/null
-cmake -S "$src" -B "$work/build" -DCMAKE_BUILD_TYPE=Release \
-      -DCMAKE_PREFIX_PATH="$work/prefix" \
-      -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" > /dev/null
-cmake --build "$work/build" > /dev/null
+"$(dirname "${BASH_SOURCE[0]}")/build_against_install.sh" "$build" "$src" "$work" "$flags"
 "$work/build/consumer"
 "$work/build/model_consumer"

@@ -10,9 +10,6 @@ set -euo pipefail
 build="$1"; src="$2"; readme="$3"; check="$4"; flags="${5:-}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-cmake --install "$build" --prefix "$work/prefix" > /dev/null
-cmake -S "$src" -B "$work/build" -DCMAKE_BUILD_TYPE=Release \
-      -DCMAKE_PREFIX_PATH="$work/prefix" \
-      -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" > /dev/null
-cmake --build "$work/build" > /dev/null
+"$(dirname "${BASH_SOURCE[0]}")/../consumer/build_against_install.sh" \
+    "$build" "$src" "$work" "$flags"
 /usr/bin/python3 "$check" "$readme" --output first_program "$work/build/first_program"
