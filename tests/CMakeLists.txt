@@ -53,6 +53,7 @@ flexbeam_test(test_stages)
 flexbeam_test(test_readme_snippets)
 flexbeam_test(test_split_stability)
 flexbeam_test(test_beam_loads)
+flexbeam_test(test_beam_load_stability)
 # The readers of user files (section tables, sweep results and shards) fuzzed
 # with deterministic mutations of valid seeds; libFuzzer targets: tests/fuzz/.
 flexbeam_test(test_fuzz_readers)

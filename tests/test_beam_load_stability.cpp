@@ -1,0 +1,374 @@
+// Follower loads (BeamLoad, LoadFrame::Section) at large deflection and in
+// stability:
+//  - a follower end moment bends the cantilever into a circular arc of
+//    radius EI/M, at any angle up to a full circle: the beam split into
+//    floating frames converges to it as the pieces and the mesh are refined
+//    (observed order 3), at theta = pi/2, pi and 2 pi;
+//  - Beck's column: a follower tangential compressive tip force; the modal
+//    analysis about the straight column finds the first two frequencies
+//    approaching each other and merging into a growing complex pair
+//    (flutter) at P L^2/EI = 20.05 (reference/BeckColumn.h: Beck 1952 and
+//    the exact frequency equation), found by bisection on stability;
+//    simulations above the boundary grow and below it do not;
+//  - the same force dead (LoadFrame::Ground) diverges at the Euler load
+//    pi^2/4 EI/L^2 instead: what the Beck test would find if the follower's
+//    turning were lost.
+
+#include "flexbeam/analysis/ModalAnalysis.h"
+#include "flexbeam/flexbeam.h"
+#include "reference/BeckColumn.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <memory>
+#include <vector>
+
+using namespace flexbeam;
+using SimTK::MobilizedBody;
+using SimTK::Stage;
+using SimTK::State;
+using SimTK::Transform;
+using SimTK::Vec3;
+
+namespace {
+
+// A cantilever (L = 1 m, EI = 1 N m^2, rho = 1 kg/m) clamped to a body
+// welded to Ground at the origin, along x.
+struct UnitCantilever {
+    SimTK::MultibodySystem system;
+    SimTK::SimbodyMatterSubsystem matter{system};
+    SimTK::GeneralForceSubsystem forces{system};
+    BeamSubsystem beams{system};
+    MobilizedBody::Weld base;
+    std::unique_ptr<Beam> beam;
+
+    UnitCantilever(int elements, int pieces, DeformationModel model = DeformationModel::CCM) {
+        base = MobilizedBody::Weld(
+            matter.Ground(), Transform(),
+            SimTK::Body::Rigid(SimTK::MassProperties(1, Vec3(0), SimTK::Inertia(1))),
+            Transform());
+        BeamSection section;
+        section.massPerLength = 1;
+        section.bendingStiffness = 1;
+        BeamOptions o;
+        o.length = 1;
+        o.numElements = elements;
+        o.floatingFrames = pieces;
+        o.model = model;
+        // Far beyond the second-order range on purpose (the arc): no warning.
+        o.rangeLimit = std::numeric_limits<double>::infinity();
+        o.divergenceLimit = 10;
+        beam = std::make_unique<Beam>(beams, base, Transform(), section, o);
+    }
+};
+
+// The exact arc of a cantilever under an end moment M = theta EI / L: the
+// centroid at arc length s is (R sin(s/R), R (1 - cos(s/R))), R = L/theta.
+Vec3 arcPoint(double theta, double s) {
+    const double R = 1.0 / theta;
+    return Vec3(R * std::sin(s / R), R * (1 - std::cos(s / R)), 0);
+}
+
+// Newton's method on the beam's accelerations at rest, from an
+// equilibrium of solveStaticEquilibrium(), to round-off: the solver stops
+// once the accelerations are below 1e-9 of its load scale (the undeformed
+// beam's accelerations under the load), which the stiff rotations of short
+// pieces make large: an end moment on one-element pieces of L/32 leaves
+// ~1e-5 L in the soft directions there. The arc's error is the beam's, not
+// the solver's, only once this is gone. Returns the last step (m or rad).
+double polishEquilibrium(const SimTK::MultibodySystem& system, const Beam& beam, State& s) {
+    const int pieces = beam.getNumPieces();
+    auto get = [&](auto&& f) {
+        std::vector<double> v;
+        for (int i = 0; i < pieces; ++i) {
+            const SimTK::Vector x = f(beam.getPiece(i));
+            v.insert(v.end(), &x[0], &x[0] + x.size());
+        }
+        return Eigen::Map<Eigen::VectorXd>(v.data(), Eigen::Index(v.size())).eval();
+    };
+    auto setQ = [&](const Eigen::VectorXd& q) {
+        int at = 0;
+        for (int i = 0; i < pieces; ++i) {
+            const Beam p = beam.getPiece(i);
+            SimTK::Vector x(p.getNumCoordinates());
+            for (int j = 0; j < x.size(); ++j)
+                x[j] = q[at++];
+            p.setQ(s, x);
+        }
+    };
+    auto accelerations = [&](const Eigen::VectorXd& q) {
+        setQ(q);
+        system.realize(s, Stage::Acceleration);
+        return get([&](const Beam& p) { return p.getQDotDot(s); });
+    };
+    Eigen::VectorXd q = get([&](const Beam& p) { return p.getQ(s); });
+    const int n = int(q.size());
+    double step = 0;
+    for (int it = 0; it < 8; ++it) {
+        const Eigen::VectorXd a = accelerations(q);
+        Eigen::MatrixXd J(n, n);
+        for (int j = 0; j < n; ++j) {
+            const double h = 1e-7;
+            Eigen::VectorXd qp = q, qm = q;
+            qp[j] += h;
+            qm[j] -= h;
+            J.col(j) = (accelerations(qp) - accelerations(qm)) / (2 * h);
+        }
+        const Eigen::VectorXd dq = J.partialPivLu().solve(-a);
+        q += dq;
+        step = dq.cwiseAbs().maxCoeff();
+        if (step < 1e-14)
+            break;
+    }
+    accelerations(q);
+    return step;
+}
+
+struct ArcSolution {
+    double tipError = 0;   ///< |p(L) - p_exact(L)| / L
+    double shapeError = 0; ///< largest |p(s) - p_exact(s)| / L over 16 stations
+    double tipAngleError = 0; ///< |angle of the tip section - theta|, rad
+    BeamSubsystem::StaticSolution solution;
+    int ramps = 0;
+    double polishStep = 0; ///< polishEquilibrium()'s last step
+    double polishMoved = 0; ///< how far it moved the tip, m
+};
+
+// The follower end moment M = theta EI/L about the tip section's z,
+// applied in @p ramps equal amplitude steps (each solve continues from the
+// previous equilibrium).
+ArcSolution solveArc(double theta, int elements, int pieces, int ramps,
+                     LoadFrame frame = LoadFrame::Section) {
+    UnitCantilever c(elements, pieces);
+    const BeamLoad load =
+        BeamLoad::point(c.beams, *c.beam, 1.0, Vec3(0), Vec3(0, 0, theta), frame);
+    State s = c.system.realizeTopology();
+    ArcSolution r;
+    r.ramps = ramps;
+    for (int i = 1; i <= ramps; ++i) {
+        load.setAmplitude(s, double(i) / ramps);
+        r.solution = c.beams.solveStaticEquilibrium(s);
+    }
+    c.system.realize(s, Stage::Position);
+    const Vec3 solved = c.beam->findPointLocationInGround(s, 1.0);
+    r.polishStep = polishEquilibrium(c.system, *c.beam, s);
+    r.polishMoved = (c.beam->findPointLocationInGround(s, 1.0) - solved).norm();
+    for (int j = 1; j <= 16; ++j) {
+        const double x = j / 16.0;
+        const double e = (c.beam->findPointLocationInGround(s, x) - arcPoint(theta, x)).norm();
+        r.shapeError = std::max(r.shapeError, e);
+        if (j == 16)
+            r.tipError = e;
+    }
+    // The tip section's x axis turned by theta about z (mod 2 pi).
+    const SimTK::Rotation R = c.beam->findSectionTransformInGround(s, 1.0).R();
+    const double angle = std::atan2(R[1][0], R[0][0]);
+    r.tipAngleError = std::abs(std::remainder(angle - theta, 2 * M_PI));
+    return r;
+}
+
+} // namespace
+
+// The arc at theta = pi/2, pi and 2 pi (a full circle) with k pieces of one
+// element each, k = 8, 16, 32: the largest distance from the circle at 16
+// stations falls at the observed order 3 (each piece's second-order field
+// is off by O(phi^3) of its length l = L/k at its turn phi = theta/k; k
+// pieces: O(theta^3 L / k^3)). The tip section turns by exactly theta (the
+// Hermite cubic holds a constant curvature; each piece's frame follows its
+// tip), and at 2 pi the tip is back at the root to round-off (k equal
+// chords close a regular polygon): there the error is in the shape between.
+TEST(FollowerMoment, CantileverBendsIntoACircularArc) {
+    for (double theta : {M_PI / 2, M_PI, 2 * M_PI}) {
+        std::vector<double> err;
+        for (int k : {8, 16, 32}) {
+            const int ramps = theta > 4 ? 8 : (theta > 2 ? 2 : 1);
+            const ArcSolution a = solveArc(theta, k, k, ramps);
+            std::printf("theta = %.4f, k = n = %2d: tip error %.3e L, shape %.3e L, tip angle "
+                        "%.2e rad, %d Newton iterations, %d continuation steps in %d ramps, "
+                        "residual %.1e of the load scale; polished: tip moved %.1e m, last step "
+                        "%.1e\n",
+                        theta, k, a.tipError, a.shapeError, a.tipAngleError,
+                        a.solution.iterations, a.solution.continuationSteps, ramps,
+                        a.solution.residual / a.solution.loadScale, a.polishMoved,
+                        a.polishStep);
+            ASSERT_LT(a.polishStep, 1e-3 * a.shapeError);
+            ASSERT_LT(a.solution.residual, 1e-8 * a.solution.loadScale);
+            EXPECT_LT(a.tipAngleError, 1e-7);
+            err.push_back(a.shapeError);
+        }
+        for (std::size_t i = 1; i < err.size(); ++i) {
+            const double order = std::log2(err[i - 1] / err[i]);
+            std::printf("  observed order k = %d -> %d: %.2f\n", 8 << (i - 1), 8 << i, order);
+            EXPECT_GT(order, 2.5) << "theta = " << theta;
+        }
+        EXPECT_LT(err.back(), 1e-4 * theta) << "theta = " << theta;
+    }
+}
+
+namespace {
+
+struct BeckColumn {
+    UnitCantilever c;
+    BeamLoad load;
+    BeckColumn(double P, int elements, LoadFrame frame)
+        : c(elements, 1),
+          load(BeamLoad::point(c.beams, *c.beam, 1.0, Vec3(-P, 0, 0), Vec3(0), frame)) {}
+};
+
+// The modes of the straight column under the tip force P (P L^2 / EI).
+ModalAnalysis beckModes(double P, int elements, LoadFrame frame = LoadFrame::Section) {
+    BeckColumn b(P, elements, frame);
+    State s = b.c.system.realizeTopology();
+    b.c.system.realize(s, Stage::Acceleration);
+    return analyzeModes(b.c.system, s);
+}
+
+// The load where the straight column loses stability, by bisection on
+// ModalAnalysis::isStable() in [lo, hi].
+double stabilityBoundary(double lo, double hi, int elements, LoadFrame frame) {
+    EXPECT_TRUE(beckModes(lo, elements, frame).isStable());
+    EXPECT_FALSE(beckModes(hi, elements, frame).isStable());
+    for (int i = 0; i < 40 && hi - lo > 1e-10 * hi; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (beckModes(mid, elements, frame).isStable() ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
+} // namespace
+
+// The flutter boundary: the first two frequencies merge and a complex pair
+// with Re lambda > 0 appears at the flutter load of the exact frequency
+// equation (20.0510 = Beck's 20.05), within the mesh's error.
+TEST(BeckColumn, FlutterAtTheLoadOfBeck) {
+    const reference::BeckFlutter exact = reference::beckFlutter();
+    std::printf("Beck's column, exact frequency equation: P_cr L^2/EI = %.6f, Omega_cr = "
+                "%.6f (Beck 1952: 20.05)\n",
+                exact.load, exact.frequency);
+    // The reference is the published figure.
+    EXPECT_NEAR(exact.load, 20.05, 0.005);
+    std::vector<double> errors;
+    for (int n : {4, 8}) {
+        const double Pcr = stabilityBoundary(15, 25, n, LoadFrame::Section);
+        const double e = std::abs(Pcr / exact.load - 1);
+        std::printf("n = %d: flutter boundary P L^2/EI = %.6f, relative error %.2e\n", n, Pcr, e);
+        errors.push_back(e);
+        // Just beyond it: a complex pair (Im lambda != 0) grows.
+        const ModalAnalysis above = beckModes(Pcr * 1.01, n);
+        const int m = above.leastStableMode();
+        ASSERT_GE(m, 0);
+        const Mode& u = above.modes()[m];
+        std::printf("  at 1.01 P_cr: lambda = %.4f %+.4f i (exact Omega_cr %.4f)\n",
+                    u.eigenvalue.real(), u.eigenvalue.imag(), exact.frequency);
+        EXPECT_FALSE(u.isStable);
+        EXPECT_FALSE(u.isReal);
+        EXPECT_GT(u.eigenvalue.real(), 0);
+        EXPECT_NEAR(u.eigenvalue.imag() / exact.frequency, 1, 0.02);
+    }
+    EXPECT_LT(errors.back(), 1e-3);
+    EXPECT_LT(errors.back(), errors.front()); // converging with the mesh
+}
+
+// Below the boundary the first two frequencies approach each other (as the
+// exact ones do) and every mode is undamped (Re lambda ~ 0).
+TEST(BeckColumn, FirstTwoFrequenciesApproachEachOtherBelowIt) {
+    const reference::BeckFlutter exact = reference::beckFlutter();
+    double previousGap = std::numeric_limits<double>::infinity();
+    for (double f : {0.0, 0.5, 0.8, 0.9, 0.95, 0.99}) {
+        const double P = f * exact.load;
+        const ModalAnalysis a = beckModes(P, 8);
+        ASSERT_TRUE(a.isStable()) << a.stabilityReport();
+        ASSERT_GE(a.modes().size(), 2u);
+        const double w1 = a.modes()[0].naturalFrequency, w2 = a.modes()[1].naturalFrequency;
+        double W1 = 0, W2 = 0;
+        reference::beckFrequencies(P, W1, W2);
+        std::printf("P = %.3f P_cr: omega_1 %.5f (exact %.5f), omega_2 %.5f (exact %.5f), gap "
+                    "%.5f\n",
+                    f, w1, W1, w2, W2, w2 - w1);
+        EXPECT_NEAR(w1 / W1, 1, 1e-3);
+        EXPECT_NEAR(w2 / W2, 1, 1e-3);
+        EXPECT_LT(std::abs(a.modes()[0].eigenvalue.real()), 1e-6 * w1);
+        EXPECT_LT(w2 - w1, previousGap);
+        previousGap = w2 - w1;
+    }
+    EXPECT_LT(previousGap, 0.2 * exact.frequency);
+}
+
+// The same force dead (along -x_Ground) is conservative: the column
+// diverges (a real eigenvalue through zero) at the Euler load pi^2/4, not
+// flutter at 20.05. A follower whose turning were dropped would fail the
+// tests above here.
+TEST(BeckColumn, TheDeadForceDivergesAtTheEulerLoadInstead) {
+    const double Pe = M_PI * M_PI / 4;
+    const double Pcr = stabilityBoundary(2.0, 3.0, 8, LoadFrame::Ground);
+    std::printf("dead compressive tip force: boundary %.6f (Euler %.6f)\n", Pcr, Pe);
+    EXPECT_NEAR(Pcr / Pe, 1, 1e-4);
+    const ModalAnalysis beyond = beckModes(1.05 * Pe, 8, LoadFrame::Ground);
+    const Mode& u = beyond.modes()[beyond.leastStableMode()];
+    EXPECT_TRUE(u.isReal);
+    EXPECT_GT(u.eigenvalue.real(), 0);
+    // The follower column is stable there.
+    EXPECT_TRUE(beckModes(1.05 * Pe, 8, LoadFrame::Section).isStable());
+}
+
+namespace {
+
+// The tip deflection's largest magnitude in each of @p windows windows of
+// @p window s each, simulating from the straight column with a small tip
+// velocity.
+std::vector<double> simulateBeck(double P, int elements, double window, int windows) {
+    BeckColumn b(P, elements, LoadFrame::Section);
+    State s = b.c.system.realizeTopology();
+    const int n = b.c.beam->getNumCoordinates();
+    SimTK::Vector u(n, 0.0);
+    u[n - 2] = 1e-4; // the tip's lateral velocity, m/s: a tip deflection of ~1e-5 L
+    b.c.beam->setQDot(s, u);
+    SimTK::RungeKuttaMersonIntegrator integ(b.c.system);
+    integ.setAccuracy(1e-8);
+    SimTK::TimeStepper ts(b.c.system, integ);
+    ts.initialize(s);
+    std::vector<double> peaks;
+    const int perWindow = 100;
+    for (int w = 0; w < windows; ++w) {
+        double peak = 0;
+        for (int i = 1; i <= perWindow; ++i) {
+            ts.stepTo(window * (w + double(i) / perWindow));
+            peak = std::max(peak, std::abs(b.c.beam->getTipDeflection(ts.getState())));
+        }
+        peaks.push_back(peak);
+    }
+    return peaks;
+}
+
+} // namespace
+
+// A small perturbation grows above the boundary, by the factor the modal
+// analysis gives per period once the growing mode dominates, and does not
+// grow below it. Windows of one period of the flutter mode, six of them
+// (the growth stays within 1e-2 L: linear).
+TEST(BeckColumn, SimulationGrowsAboveTheBoundaryAndNotBelow) {
+    const double Pcr = reference::beckFlutter().load;
+    const ModalAnalysis above = beckModes(1.05 * Pcr, 8);
+    const std::complex<double> lambda = above.modes()[above.leastStableMode()].eigenvalue;
+    const double period = 2 * M_PI / lambda.imag();
+    const int windows = 6;
+    const std::vector<double> up = simulateBeck(1.05 * Pcr, 8, period, windows);
+    const std::vector<double> down = simulateBeck(0.95 * Pcr, 8, period, windows);
+    const double perPeriod = up[windows - 1] / up[windows - 2];
+    std::printf("1.05 P_cr: peak tip deflection per period");
+    for (double p : up) std::printf(" %.3e", p);
+    std::printf("\n  last period's growth x%.4f, modal analysis exp(Re lambda T) = x%.4f "
+                "(lambda = %.4f %+.4f i)\n0.95 P_cr:",
+                perPeriod, std::exp(lambda.real() * period), lambda.real(), lambda.imag());
+    for (double p : down) std::printf(" %.3e", p);
+    std::printf("\n");
+    EXPECT_GT(up.back() / up.front(), 10);
+    EXPECT_LT(up.back(), 1e-2);
+    EXPECT_NEAR(std::log(perPeriod) / (lambda.real() * period), 1, 0.05);
+    EXPECT_LT(down.back() / down.front(), 1.5);
+}
