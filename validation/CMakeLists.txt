@@ -55,3 +55,10 @@ target_link_libraries(nonuniform_validation PRIVATE flexbeam_validation_harness)
 add_executable(modal_validation modal_validation.cpp)
 target_include_directories(modal_validation PRIVATE ${CMAKE_SOURCE_DIR}/tests)
 target_link_libraries(modal_validation PRIVATE flexbeam_validation_harness)
+
+# Loads on the beam (BeamLoad): closed forms in both planes and torsion, the
+# follower end moment's circular arc, Beck's column, a drag callback against
+# the built-in drag (the cases are shared with test_beam_load_stability).
+add_executable(beam_loads_validation beam_loads_validation.cpp)
+target_include_directories(beam_loads_validation PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+target_link_libraries(beam_loads_validation PRIVATE flexbeam_validation_harness)

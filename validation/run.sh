@@ -19,6 +19,9 @@
 #      form and a shooting solution, the example blade -> report.md, summary.json "nonuniform"
 #   4. loads along the beam: root moment and hub reaction of Examples 4.1 and
 #      4.2, mesh convergence of both methods, cost       -> report.md, summary.json "loads"
+#      and loads on the beam (BeamLoad): closed forms, the follower end moment's
+#      circular arc, Beck's column, a drag callback against the built-in drag
+#                                                          -> report.md, summary.json "beam_loads"
 #   5. measures the cost per right-hand side (Google Benchmark), the
 #      speed-accuracy / stability study and sweeps (threads, a local Slurm
 #      job array)                                          -> performance.md, performance.json
@@ -82,7 +85,8 @@ if [ "$no_build" -eq 0 ]; then
     cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release
     cmake --build "$build" -j "$jobs" --target paper_validation links_validation \
         floating_frames_validation beam3d_validation nonuniform_validation modal_validation \
-        loads_validation flexible_slider_crank tapered_blade bench_rhs performance sweep_demo
+        loads_validation beam_loads_validation flexible_slider_crank tapered_blade bench_rhs \
+        performance sweep_demo
 fi
 build="$(cd "$build" && pwd)"
 [ -n "$out" ] || out="$build/validation"
@@ -98,7 +102,7 @@ set_name=quick
 [ "${#full[@]}" -gt 0 ] && set_name=full
 timing="$out/step_seconds_$set_name.txt"
 if [ "$set_name" = quick ]; then
-    estimate=(40 67 50 18 135) # a first run (nothing cached yet), 2 cores
+    estimate=(40 67 50 28 135) # a first run (nothing cached yet), 2 cores
 else
     estimate=(600 300 120 200 2400) # rough: the full set was not timed end to end
 fi
@@ -166,9 +170,11 @@ if [ "$timing_only" -eq 0 ]; then
     "$build/examples/tapered_blade" --csv "$out/data/tapered_blade.csv" > "$out/tapered_blade.txt"
     tail -n 3 "$out/tapered_blade.txt"
 
-    begin 3 "loads along the beam (root moment, hub reaction, convergence, cost)"
+    begin 3 "loads along the beam (root moment, hub reaction, convergence, cost; applied loads: closed forms, follower arc, Beck's column, drag callback)"
     checked loads_validation
     "$py" "$root/validation/make_loads.py" "$out"
+    checked beam_loads_validation
+    "$py" "$root/validation/make_beam_loads.py" "$out"
 fi
 
 if [ "$paper_only" -eq 0 ]; then
