@@ -460,6 +460,7 @@ int main(int argc, char** argv) {
             Json rows = Json::array();
             std::ofstream c(out / "data" / "beam_loads_drag.csv");
             c << "model,t,tip_builtin,tip_callback,hub_builtin,hub_callback\n";
+            c.precision(17); // the figure plots differences down to round-off
             double tlm = 0, ccm = 0, ccmPeak = 0;
             for (DeformationModel model : {DeformationModel::TLM, DeformationModel::CCM}) {
                 const char* name = model == DeformationModel::TLM ? "TLM" : "CCM";
