@@ -69,7 +69,6 @@ TEST(FollowerMoment, CantileverBendsIntoACircularArc) {
     }
 }
 
-
 // The flutter boundary: the first two frequencies merge and a complex pair
 // with Re lambda > 0 appears at the flutter load of the exact frequency
 // equation (20.0510 = Beck's 20.05), within the mesh's error.
@@ -78,7 +77,7 @@ TEST(BeckColumn, FlutterAtTheLoadOfBeck) {
     std::printf("Beck's column, exact frequency equation: P_cr L^2/EI = %.6f, Omega_cr = "
                 "%.6f (Beck 1952: 20.05)\n",
                 exact.load, exact.frequency);
-    // The reference is the published figure.
+    // The exact equation's root is the published figure, to its digits.
     EXPECT_NEAR(exact.load, 20.05, 0.005);
     std::vector<double> errors;
     for (int n : {4, 8}) {
