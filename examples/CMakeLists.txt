@@ -1,5 +1,5 @@
 foreach(example spinning_hub flexible_two_link_arm flexible_slider_crank flexible_manipulator
-        satellite_slew tapered_blade manipulator_modes fishing_rod_cast)
+        satellite_slew tapered_blade manipulator_modes fishing_rod_cast rotor_in_wind)
     add_executable(${example} ${example}.cpp)
     target_link_libraries(${example} PRIVATE flexbeam::flexbeam)
     # Where the examples' data files are (the blade's section table).
