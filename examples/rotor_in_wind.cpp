@@ -350,10 +350,10 @@ int main(int argc, char** argv) {
         RungeKuttaMersonIntegrator integ(system);
         integ.setAccuracy(1e-6);
         if (viz) { // from upwind and to one side: the blades bend away, downwind
-            const Vec3 eye(6, 1.2, -3), target(0, -0.2, 0.3);
+            const Vec3 eye(6, 1.2, -3), target(0, 0, 0.3);
             viz->setCameraTransform(Transform(
                 Rotation(UnitVec3(eye - target), ZAxis, Vec3(0, 1, 0), YAxis), eye));
-            viz->setCameraFieldOfView(0.9);
+            viz->setCameraFieldOfView(0.75);
             viz->report(state);
         }
 
