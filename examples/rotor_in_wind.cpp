@@ -61,9 +61,14 @@
 //    about the axis at rest is positive and omega > 0 at every sample after
 //    the start; and it settles: its speed changes by less than 1 % over the
 //    last second;
-//  - every blade's tip is bent downwind (+z) and its root flap moment is
-//    downwind too, but smaller than the moment of the air loads about the
-//    root: the centrifugal load of the deflected blade relieves it;
+//  - every blade's tip is bent downwind (+z) and its root flap moment
+//    (Beam::calcSectionLoads at x = 0) is downwind too, but smaller than the
+//    moment of the air loads about the root (BeamLoad::
+//    calcResultantInGround()): the centrifugal load of the deflected blade
+//    relieves it. The relief, computed here from the deformed shape (the
+//    moment of rho Omega^2 r_perp about the root), must account for the
+//    difference to 1e-3 of the air's moment (the order of the second-order
+//    field's inertia terms, (u_tip / L)^2 ~ 1e-3; measured: 4e-5);
 //  - the energy budget closes: E - E0 = W_air + W_gen - D at every sample,
 //    with the kinetic and strain energy E, the work W_air of the beam loads
 //    (BeamLoadPower integrated with the state by Measure::Integrate), the
@@ -114,6 +119,11 @@ Real chord(Real x) {
 }
 Real pitchAndTwist(Real x) {
     return kPitch + kTwistRoot + (kTwistTip - kTwistRoot) * x / kBladeLength;
+}
+// Mass per length, kg/m: ~ chord^2, 1.6 kg/m at the root.
+Real massPerLength(Real x) {
+    const Real u = chord(x) / kChordRoot;
+    return 1.6 * u * u;
 }
 Real liftCoefficient(Real alpha) {
     return 2 * Pi * std::clamp(alpha, -kStall, kStall);
@@ -242,7 +252,7 @@ int main(int argc, char** argv) {
             [](Real x) {
                 const Real u = chord(x) / kChordRoot; // 1 at the root, 0.4 at the tip
                 flexbeam::BeamSection s;
-                s.massPerLength = 1.6 * u * u;                       // kg/m
+                s.massPerLength = massPerLength(x);                  // kg/m
                 s.bendingStiffness = 18000 * u * u * u * u;          // lag EI_z, N m^2
                 s.outOfPlaneBendingStiffness = 6000 * u * u * u * u; // flap EI_y, N m^2
                 return s;
@@ -470,16 +480,39 @@ int main(int argc, char** argv) {
             const Transform X_GF = blades[b].findSectionTransformInGround(end, 0.0);
             const Vec3 aboutRoot = F[0] - X_GF.p() % F[1];
             const Real airFlap = -dot(aboutRoot, X_GF.R().y()); // positive: downwind
+            // The centrifugal relief, from the deformed shape: the moment about
+            // the root of the centrifugal force rho Omega^2 r_perp of the
+            // blade's mass (steady rotation: the only inertial load), by
+            // 5-point Gauss-Legendre quadrature on each element.
+            const Real Omega = hub.getRate(end);
+            const std::vector<double>& nodes = blades[b].getModel().nodes();
+            static const Real gx[5] = {-0.9061798459386640, -0.5384693101056831, 0.0,
+                                       0.5384693101056831, 0.9061798459386640};
+            static const Real gw[5] = {0.2369268850561891, 0.4786286704993665,
+                                       0.5688888888888889, 0.4786286704993665,
+                                       0.2369268850561891};
+            Vec3 centrifugal(0);
+            for (std::size_t e = 0; e + 1 < nodes.size(); ++e)
+                for (int g = 0; g < 5; ++g) {
+                    const Real h = 0.5 * (nodes[e + 1] - nodes[e]);
+                    const Real x = nodes[e] + h * (1 + gx[g]);
+                    const Vec3 p = blades[b].findPointLocationInGround(end, x);
+                    const Vec3 f = massPerLength(x) * Omega * Omega * Vec3(p[0], p[1], 0);
+                    centrifugal += h * gw[g] * ((p - X_GF.p()) % f);
+                }
+            const Real relief = dot(centrifugal, X_GF.R().y()); // flap moment taken off
             const Real rootFlap = -blades[b].calcSectionLoads(end, 0.0).My;
             const Real tipFlap = blades[b].getTipOutOfPlaneDeflection(end);
             const Real tipLag = blades[b].getTipDeflection(end);
+            const Real reliefError = std::abs(rootFlap - (airFlap - relief)) / airFlap;
             std::printf(
-                "blade %d: tip flap %+.1f mm (+: downwind), lag %+.1f mm; root flap "
-                "moment %.1f N m, of which the air's %.1f N m (centrifugal relief "
-                "%.0f %%); thrust %.1f N\n",
-                b + 1, 1000 * tipFlap, 1000 * tipLag, rootFlap, airFlap,
-                100 * (1 - rootFlap / airFlap), F[1][2]);
-            bladesOk = bladesOk && tipFlap > 0 && rootFlap > 0 && rootFlap < airFlap;
+                "blade %d: tip flap %+.1f mm (+: downwind), lag %+.1f mm; thrust %.1f N; "
+                "root flap moment %.2f N m = the air's %.2f N m - the centrifugal "
+                "relief %.2f N m (%.1f %%) within %.1e of the air's\n",
+                b + 1, 1000 * tipFlap, 1000 * tipLag, F[1][2], rootFlap, airFlap, relief,
+                100 * relief / airFlap, reliefError);
+            bladesOk = bladesOk && tipFlap > 0 && rootFlap > 0 && relief > 0 &&
+                       rootFlap < airFlap && reliefError < 1e-3;
         }
         const Real airWorkEnd = rec.getValues(wAir)[last];
         const Real budgetTolerance = 1e-6 * std::abs(airWorkEnd);
@@ -524,7 +557,7 @@ int main(int argc, char** argv) {
         }
         if (!bladesOk) {
             std::printf("FAILED: a blade is not bent downwind with a root flap moment "
-                        "below the air's\n");
+                        "below the air's by the centrifugal relief\n");
             ok = false;
         }
         if (!(maxResidual < budgetTolerance)) {
