@@ -77,7 +77,11 @@
 //  - the angular momentum about the axis (hub and blades) changes by the
 //    impulse of the air's moment about the axis (BeamLoad::
 //    calcResultantInGround()) and of the generator's torque, to 1e-6 of the
-//    air's impulse.
+//    air's impulse;
+//  - the load function is called once per quadrature point per evaluation
+//    of the right-hand side (Integrator::getNumRealizations()), plus once
+//    per point of a blade for each root flap moment output
+//    (Beam::calcSectionLoads evaluates the loads beyond the cut again).
 //
 // Usage: rotor_in_wind [--visualize] [--csv FILE] [--duration SECONDS]
 #include "flexbeam/flexbeam.h"
@@ -129,31 +133,35 @@ Real liftCoefficient(Real alpha) {
     return 2 * Pi * std::clamp(alpha, -kStall, kStall);
 }
 
-// Calls of the load function (all blades), for the cost figures.
-long gCalls = 0;
-
 // The strip-theory load per unit length at one section, in the section
 // frame S (file comment).
+// [readme strip_load]
 flexbeam::LoadValue stripLoad(const State&, const flexbeam::SectionKinematics& k) {
-    ++gCalls;
-    const Vec3 w = ~k.X_GS.R() * (Vec3(0, 0, kWind) - k.velocity); // in S
+    // The air's velocity relative to the section's centroid, in S (x_S along
+    // the deformed blade axis); its y-z part is what the aerofoil sees.
+    const Vec3 w = ~k.X_GS.R() * (Vec3(0, 0, kWind) - k.velocity);
     const Real wy = w[1], wz = w[2];
     const Real w2 = wy * wy + wz * wz;
-    flexbeam::LoadValue load;
+    flexbeam::LoadValue load; // zero force and moment
     if (w2 == 0)
         return load;
     const Real speed = std::sqrt(w2);
+    // Inflow angle from y_S minus the chord's pitch and twist at this station.
     Real alpha = std::atan2(wz, -wy) - pitchAndTwist(k.station);
     if (alpha > Pi)
         alpha -= 2 * Pi;
     if (alpha <= -Pi)
         alpha += 2 * Pi;
-    const Vec3 eD(0, wy / speed, wz / speed);  // along w
-    const Vec3 eL(0, wz / speed, -wy / speed); // eD x x_S
-    const Real q = 0.5 * kRho * w2 * chord(k.station);
-    load.force = q * (liftCoefficient(alpha) * eL + kDrag * eD);
-    return load;
+    const Vec3 eD(0, wy / speed, wz / speed);  // drag: along w
+    const Vec3 eL(0, wz / speed, -wy / speed); // lift: eD x x_S, normal to w
+    const Real q = 0.5 * kRho * w2 * chord(k.station); // N/m per unit coefficient
+    load.force = q * (liftCoefficient(alpha) * eL + kDrag * eD); // N/m, in S
+    return load; // acts at the centroid; no moment (aerodynamic centre there)
 }
+// [/readme]
+
+// Calls of the load function (all blades), for the cost figures.
+long gCalls = 0;
 
 // The generator on the hub's pin: tau = -k omega |omega|.
 class Generator : public Force::Custom::Implementation {
@@ -280,10 +288,16 @@ int main(int argc, char** argv) {
 
         // 3. The air loads: one strip-theory load per blade, 3 Gauss points
         //    in each of the 8 elements.
+        // [readme strip_load_use]
+        auto countedStripLoad = [](const State& s, const flexbeam::SectionKinematics& k) {
+            ++gCalls; // how many times the subsystem calls it
+            return stripLoad(s, k);
+        };
         std::vector<flexbeam::BeamLoad> air;
-        for (const flexbeam::Beam& b : blades)
-            air.push_back(flexbeam::BeamLoad::distributed(beams, b, stripLoad,
+        for (const flexbeam::Beam& b : blades) // 8 elements x 3 Gauss points each
+            air.push_back(flexbeam::BeamLoad::distributed(beams, b, countedStripLoad,
                                                           flexbeam::LoadFrame::Section));
+        // [/readme]
         int stations = 0;
         for (const flexbeam::BeamLoad& l : air)
             stations += l.getNumStations();
@@ -372,14 +386,18 @@ int main(int argc, char** argv) {
         rec.setUniformSampleTimes(0, dt, duration);
         const int rate = rec.addMobilizerU(hub, 0, "rotor_speed", "rad/s");
         std::array<int, 3> flap{}, lag{}, moment{};
+        long sectionLoadCalls = 0;
         for (int b = 0; b < 3; ++b) {
             const std::string n = "blade" + std::to_string(b + 1);
             flap[b] = rec.addTipOutOfPlaneDeflection(blades[b], n + "_tip_flap");
             lag[b] = rec.addTipDeflection(blades[b], n + "_tip_lag");
             // The flap moment at the root, positive when the blade is bent
             // downwind: -M_y of the outboard part on the root.
+            // (calcSectionLoads sums the loads beyond the cut: it calls the
+            // load function at the blade's 24 stations again.)
             moment[b] =
                 rec.addChannel(n + "_root_flap_moment", "N m", [&, b](const State& s) {
+                    ++sectionLoadCalls;
                     return -blades[b].calcSectionLoads(s, 0.0).My;
                 });
         }
@@ -407,10 +425,10 @@ int main(int argc, char** argv) {
         std::printf(
             "   t [s]  speed [rad/s]  root flap moments [N m]     tip flap [mm]  "
             "tip lag [mm]   E-E0 [J]  W_air [J]  W_gen [J]    D [J]  residual [J]\n");
-        integ.initialize(state);
-        const long callsBefore = gCalls;
+        const long callsBefore = gCalls, sectionLoadCallsBefore = sectionLoadCalls;
         const auto wall0 = std::chrono::steady_clock::now();
         const std::clock_t cpu0 = std::clock();
+        integ.initialize(state);
         flexbeam::HistoryRunResult run;
         Real maxResidual = 0, maxMomentumResidual = 0;
         std::size_t printed = 0;
@@ -532,13 +550,14 @@ int main(int argc, char** argv) {
             rec.getValues(impulse)[last] - airImpulseEnd, maxMomentumResidual,
             maxMomentumResidual / airImpulseEnd);
         const long realizations = integ.getNumRealizations();
+        const long outputs = sectionLoadCalls - sectionLoadCallsBefore;
         std::printf(
-            "cost: %ld steps, %ld right-hand sides, %ld calls of the load function "
-            "(%.0f per simulated second; %ld = %d stations x the right-hand sides, "
-            "%ld more from the outputs); %.1f s wall, %.1f s CPU\n",
-            integ.getNumStepsTaken(), realizations, calls, calls / T[last],
-            realizations * stations, stations, calls - realizations * stations, wall,
-            cpu);
+            "cost: %ld steps, %ld right-hand sides; %ld calls of the load function (%.0f "
+            "per simulated second) = %d stations x %ld right-hand sides + %ld (%ld "
+            "root-moment outputs x %d stations of a blade); %.1f s wall, %.1f s CPU\n",
+            integ.getNumStepsTaken(), realizations, calls, calls / T[last], stations,
+            realizations, calls - realizations * stations, outputs,
+            air[0].getNumStations(), wall, cpu);
 
         // 8. The checks.
         bool ok = true;
@@ -564,6 +583,12 @@ int main(int argc, char** argv) {
             std::printf("FAILED: the energy budget does not close (residual %.2e J, "
                         "tolerance %.2e J)\n",
                         maxResidual, budgetTolerance);
+            ok = false;
+        }
+        if (calls != stations * realizations + air[0].getNumStations() * outputs) {
+            std::printf("FAILED: the load function was called %ld times, not once per "
+                        "station per right-hand side and output (%ld)\n",
+                        calls, stations * realizations + air[0].getNumStations() * outputs);
             ok = false;
         }
         if (!(maxMomentumResidual < momentumTolerance)) {
