@@ -52,7 +52,8 @@
 // The generator. A quadratic torque tau = -k omega |omega| (the usual
 // below-rated control law of variable-speed turbines), with
 // k = 1/2 rho pi R^5 C_p / lambda^3 for C_p = 0.45 at the tip-speed ratio
-// lambda = 7: k = 0.146 N m s^2.
+// lambda = 7: k = 0.146 N m s^2. (The rotor settles at lambda = 6.78 with
+// C_p = 0.41, below Betz's 0.59 although no induction is modelled.)
 //
 // The program prints the start-up (rotor speed, root flap moments, tip flap
 // and lag, the energy budget), writes the history with --csv, and checks
@@ -484,9 +485,11 @@ int main(int argc, char** argv) {
         std::printf(
             "rotor speed %.3f rad/s (%.0f rpm, tip-speed ratio %.2f) at t = %g s, "
             "90 %% of it at t = %.2f s; it changed by %.2f %% over the last second; "
-            "generator %.0f W\n",
+            "generator %.0f W (C_p %.2f)\n",
             wEnd, wEnd * 30 / Pi, wEnd * kTipRadius / kWind, T[last], T[k90],
-            100 * settle, -rec.getValues(torque)[last] * wEnd);
+            100 * settle, -rec.getValues(torque)[last] * wEnd,
+            -rec.getValues(torque)[last] * wEnd /
+                (0.5 * kRho * Pi * kTipRadius * kTipRadius * kWind * kWind * kWind));
 
         // The air's moment about each blade's root, from the loads as applied.
         const State& end = integ.getState();
@@ -552,7 +555,7 @@ int main(int argc, char** argv) {
         const long realizations = integ.getNumRealizations();
         const long outputs = sectionLoadCalls - sectionLoadCallsBefore;
         std::printf(
-            "cost: %ld steps, %ld right-hand sides; %ld calls of the load function (%.0f "
+            "cost: %d steps, %ld right-hand sides; %ld calls of the load function (%.0f "
             "per simulated second) = %d stations x %ld right-hand sides + %ld (%ld "
             "root-moment outputs x %d stations of a blade); %.1f s wall, %.1f s CPU\n",
             integ.getNumStepsTaken(), realizations, calls, calls / T[last], stations,
