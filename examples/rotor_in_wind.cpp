@@ -525,7 +525,7 @@ int main(int argc, char** argv) {
             const Real rootFlap = -blades[b].calcSectionLoads(end, 0.0).My;
             const Real tipFlap = blades[b].getTipOutOfPlaneDeflection(end);
             const Real tipLag = blades[b].getTipDeflection(end);
-            const Real reliefError = std::abs(rootFlap - (airFlap - relief)) / airFlap;
+            const Real reliefError = std::abs(rootFlap - (airFlap - relief)) / std::abs(airFlap);
             std::printf(
                 "blade %d: tip flap %+.1f mm (+: downwind), lag %+.1f mm; thrust %.1f N; "
                 "root flap moment %.2f N m = the air's %.2f N m - the centrifugal "
