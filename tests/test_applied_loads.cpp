@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -143,6 +144,61 @@ TEST_P(AppliedLoads, DeadForcesAreTheGradientOfTheirPotential) {
         b[i] -= h;
         EXPECT_NEAR(g.onCoordinates[i], (work(a) - work(b)) / (2 * h), 1e-8)
             << c.name << " DOF " << i;
+    }
+}
+
+// A constant distributed load by its exact operators (UniformLoadOperators,
+// O(n), no stations) equals the same load at 5 Gauss points per interval
+// between the nodes and the span's ends (exact for these polynomials), on
+// the coordinates and on the root, at a large random deformation.
+TEST_P(AppliedLoads, UniformOperatorsEqualTheLoadAtGaussPoints) {
+    const Case c = GetParam();
+    const BeamModel m = makeModel(c);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(-1, 1);
+    const int nc = m.numCoordinates();
+    Eigen::VectorXd x(nc);
+    for (int i = 0; i < nc; ++i)
+        x[i] = (c.modal ? 0.02 : 0.05) * u(rng);
+    const double L = m.length(), from = 0.13 * L, to = 0.91 * L;
+    const Eigen::Vector3d f(0.7, -1.3, c.threeD ? 0.4 : 0.9);
+    // A planar beam takes moments about any axis (its root gets m_x, m_y);
+    // a 3-D beam's operators take none (m_z works on the twist through the
+    // out-of-plane slope: not linear in q).
+    const Eigen::Vector3d mo = c.threeD ? Eigen::Vector3d::Zero() : Eigen::Vector3d(0.3, -0.2, 0.25);
+    const UniformLoadOperators ops = m.uniformLoadOperators(from, to);
+    GeneralizedLoad fast;
+    m.addUniformLoad(ops, x, f, mo, fast);
+
+    std::vector<double> cuts = {from, to};
+    for (double node : m.nodes())
+        if (node > from && node < to)
+            cuts.push_back(node);
+    std::sort(cuts.begin(), cuts.end());
+    const double gx[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
+                          0.9061798459386640};
+    const double gw[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
+                          0.4786286704993665, 0.2369268850561891};
+    std::vector<StationLoad> loads;
+    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+        const double a = cuts[k], h = 0.5 * (cuts[k + 1] - a);
+        for (int g = 0; g < 5; ++g)
+            loads.push_back({a + h * (1 + gx[g]), h * gw[g] * f, h * gw[g] * mo});
+    }
+    std::vector<double> stations;
+    for (const StationLoad& l : loads)
+        stations.push_back(l.station);
+    std::vector<SectionMotion> motions;
+    m.sectionMotions(x, Eigen::VectorXd::Zero(nc), stations, motions);
+    GeneralizedLoad sampled;
+    m.generalizedLoad(x, loads, motions, sampled);
+    const double scale = f.norm() * L + mo.norm();
+    EXPECT_LT((fast.onCoordinates - sampled.onCoordinates).cwiseAbs().maxCoeff(), 1e-13 * scale)
+        << c.name;
+    EXPECT_LT((fast.onRoot - sampled.onRoot).cwiseAbs().maxCoeff(), 1e-13 * scale * L) << c.name;
+    if (c.threeD) {
+        EXPECT_THROW(m.addUniformLoad(ops, x, f, Eigen::Vector3d(0, 0, 0.1), fast),
+                     std::invalid_argument);
     }
 }
 

@@ -23,12 +23,13 @@
 //                           hub with one n = 16 beam (flexbeam's share of what
 //                           Simbody's interpolated reports and State snapshots cost);
 //                           b = 2 the bare hub with an empty BeamSubsystem
-//   Paired/tip_and_distributed_loads_over_none_n16, load_callback_*: the
+//   Paired/tip_and_distributed_loads_over_none_n16, load_*: the
 //                           right-hand side with BeamLoads (a tip force and a
-//                           uniform load) over the one without; a trivial
-//                           LoadFunction's overhead per quadrature point (ns)
-//                           and a callback station's cost over a constant
-//                           load's (each beyond the unloaded right-hand side)
+//                           uniform dead load) over the one without; flexbeam's
+//                           cost per station of a load evaluated at stations
+//                           (ns), a trivial LoadFunction's overhead per station
+//                           (ns) and a callback station's cost over a constant
+//                           one's (each beyond the unloaded right-hand side)
 //   Paired/<figure>         a ratio the README checks (nonuniform_over_uniform_n16,
 //                           t512_over_t16, state_copy_ratio, ...), measured so
 //                           that a load on the machine cannot move it: the
@@ -572,16 +573,18 @@ PAIRED(three_flexible_links_over_one_beam_n16,
        [] { return Units{beamUnit(16), realizeUnit(std::make_shared<ThreeLinks>())}; },
        ratio10);
 // Loads on the beam (BeamLoad) on the n = 16 beam: none; a dead tip force;
-// the tip force plus a uniform dead load (3 Gauss points per element: 48
-// stations and the tip); the uniform load alone as a constant or as a
-// trivial LoadFunction returning the same constant (48 stations each: the
-// callback's overhead per quadrature point).
+// the tip force plus a uniform dead load (a constant in Ground axes: its
+// exact operators, no station); the uniform load as a constant follower
+// load (LoadFrame::Section: 3 Gauss points per element, 48 stations) and
+// as a trivial LoadFunction returning the same constant in the same axes
+// (48 stations each: flexbeam's cost per station, and the callback's
+// overhead per station beyond it).
 using flexbeam::BeamLoad;
 using flexbeam::LoadFrame;
 using flexbeam::LoadValue;
 using flexbeam::SectionKinematics;
 constexpr int kLoadStations = 16 * 3;
-enum class Loads { None, Tip, TipAndUniform, Uniform, UniformCallback };
+enum class Loads { None, Tip, TipAndUniform, Uniform, UniformSection, UniformCallback };
 Unit loadedUnit(Loads which, flexbeam::DeformationModel model = flexbeam::DeformationModel::CCM) {
     const Model::AddLoads add = [which](flexbeam::BeamSubsystem& b, const flexbeam::Beam& beam) {
         const SimTK::Vec3 tip(0, -2.0, 0), perLength(0, -1.0, 0);
@@ -589,13 +592,15 @@ Unit loadedUnit(Loads which, flexbeam::DeformationModel model = flexbeam::Deform
             BeamLoad::point(b, beam, 1.8, tip);
         if (which == Loads::TipAndUniform || which == Loads::Uniform)
             BeamLoad::distributed(b, beam, perLength);
+        if (which == Loads::UniformSection)
+            BeamLoad::distributed(b, beam, perLength, SimTK::Vec3(0), LoadFrame::Section);
         if (which == Loads::UniformCallback)
             BeamLoad::distributed(
                 b, beam,
                 [perLength](const SimTK::State&, const SectionKinematics&) {
                     return LoadValue{perLength, SimTK::Vec3(0)};
                 },
-                LoadFrame::Ground);
+                LoadFrame::Section);
     };
     BeamOptions o = baseOptions(16);
     o.model = model;
@@ -614,25 +619,32 @@ PAIRED(tip_and_distributed_loads_over_none_tlm_n16,
        ratio10);
 PAIRED(tip_load_over_none_n16,
        [] { return Units{loadedUnit(Loads::None), loadedUnit(Loads::Tip)}; }, ratio10);
-// A trivial LoadFunction's cost per quadrature point beyond a constant
-// load's, ns (t2 - t1 over the 48 points), and a station of a LoadFunction
-// over a station of a constant load, each beyond the unloaded right-hand
-// side, (t2 - t0) / (t1 - t0). On the TLM beam, whose stations cost less
-// than the CCM's (no foreshortening integral up to each), so that the
-// callback's share is the larger.
+// flexbeam's cost per station: (t1 - t0) / 48 for the constant follower
+// load's 48 stations, ns; a trivial LoadFunction's overhead per station
+// beyond it, (t2 - t1) / 48, ns; and the callback's stations over the
+// constant's, each beyond the unloaded right-hand side, (t2 - t0) /
+// (t1 - t0). On the TLM beam (no foreshortening integral up to each
+// station), where the callback's share is the larger.
 Units callbackUnits() {
     const auto tlm = flexbeam::DeformationModel::TLM;
-    return Units{loadedUnit(Loads::None, tlm), loadedUnit(Loads::Uniform, tlm),
+    return Units{loadedUnit(Loads::None, tlm), loadedUnit(Loads::UniformSection, tlm),
                  loadedUnit(Loads::UniformCallback, tlm)};
 }
-// A difference of two right-hand sides over 48 points: 1 s of rounds
-// (0.3 s left it at +-10 ns per point on a loaded machine).
+// Differences of right-hand sides over 48 points: 1 s of rounds (0.3 s
+// left them at +-10 ns per point on a loaded machine).
+PAIRED(load_station_ns_tlm_n16, callbackUnits,
+       [](const std::vector<double>& t) { return (t[1] - t[0]) / kLoadStations; })
+    ->MinTime(1.0);
 PAIRED(load_callback_overhead_ns_per_point_tlm_n16, callbackUnits,
        [](const std::vector<double>& t) { return (t[2] - t[1]) / kLoadStations; })
     ->MinTime(1.0);
 PAIRED(load_callback_over_constant_per_point_tlm_n16, callbackUnits,
        [](const std::vector<double>& t) { return (t[2] - t[0]) / (t[1] - t[0]); })
     ->MinTime(1.0);
+// The constant follower load's 48 stations on the CCM beam, over none.
+PAIRED(follower_distributed_load_over_none_n16,
+       [] { return Units{loadedUnit(Loads::None), loadedUnit(Loads::UniformSection)}; },
+       ratio10);
 PAIRED(state_copy_ratio,
        [] { return Units{copyUnit(std::make_shared<BareHub>(false)),
                          copyUnit(std::make_shared<Model>(1, true, baseOptions(16)))}; },

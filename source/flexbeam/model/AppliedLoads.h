@@ -25,9 +25,13 @@ A distributed load is a set of such point loads at quadrature points with
 their weights (the Simbody layer's BeamLoad chooses the points: Gauss-
 Legendre per interval between nodes and the load's breaks). */
 
+#include "flexbeam/model/BandMatrix.h"
+#include "flexbeam/model/BeamMesh.h"
 #include "flexbeam/model/Spatial.h"
 
 #include <Eigen/Core>
+#include <Eigen/StdVector>
+#include <vector>
 
 namespace flexbeam {
 
@@ -53,6 +57,44 @@ struct GeneralizedLoad {
     Vector6d onRoot = Vector6d::Zero(); ///< (sum p x f + m; sum f), in F
     /** True if nothing is applied. */
     bool empty() const { return onCoordinates.size() == 0 && onRoot.isZero(0.0); }
+};
+
+/** Stations where loads act, prepared once (BeamModel::prepareStations())
+for evaluations at many states: each station's element, its shape
+functions and the slopes' Gram matrix of its element up to the station,
+int_{x_e}^{s} N2'^T N2' (the foreshortening's partial integral), so that an
+evaluation computes no shape function. */
+struct LoadStations {
+    std::vector<double> stations;         ///< ascending, in [0, L], m
+    std::vector<int> element;             ///< the element of each station
+    std::vector<ElementShape> shape;      ///< the shape functions at each station
+    /** int_{x_e}^{s} N2'^T N2' dx, 1/m (Hermite functions of the element). */
+    std::vector<Eigen::Matrix4d, Eigen::aligned_allocator<Eigen::Matrix4d>> partialGram;
+    std::size_t size() const { return stations.size(); } ///< number of stations
+};
+
+/** A distributed load that is constant along its span [from, to] in the
+root frame F (force f and moment m per unit length, in F), as operators
+prepared once (BeamModel::uniformLoadOperators()): its generalized forces
+are then exact and cost O(n) with no quadrature point,
+    Q = C f + c_z m_z - f_x K q        (K: the foreshortening, CCM only)
+    W = (int p dx x f + m (to - from); f (to - from)),
+    int p dx = (int x dx + C_x.q - 1/2 q^T K q, C_y.q, C_z.q),
+with C the consistent load vectors of unit forces along x_F, y_F, z_F, c_z
+that of a unit moment about z_F and K = int l(s) (N2'^T N2' + N3'^T N3') ds,
+l(s) the length of the span beyond s. A dead load (constant in Ground) is
+the same with f = R_FG f_G at each evaluation. A moment on a beam that
+bends out of its plane works through the section's rotation, which is not
+linear in q (even m_z: the twist turns with the out-of-plane slope): such
+loads are evaluated at quadrature points instead (BeamModel::
+generalizedLoad()); a planar beam takes m_z through its slope and passes
+m_x, m_y to its root. */
+struct UniformLoadOperators {
+    double from = 0, to = 0;                    ///< the span, m
+    Eigen::Matrix<double, Eigen::Dynamic, 3> C; ///< FE, N per (N/m)
+    Eigen::VectorXd cz;                         ///< FE, for m_z
+    BandMatrix K;                               ///< FE; empty for the TLM
+    double firstMoment = 0;                     ///< int_from^to x dx, m^2
 };
 
 } // namespace flexbeam

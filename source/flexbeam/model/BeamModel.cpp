@@ -227,6 +227,7 @@ BeamModel::BeamModel(const SectionProfile& section, const BeamOptions& options,
                                 fe_.dragStations);
 
     fe_.stiffness = assembleStiffness(mesh_, profile);
+    buildSlopeGram();
     // Rayleigh damping multiplies the beam's own mass (centroid and sections).
     BandMatrix beamMass =
         options.tipMass > 0 ? assembleMoments(mesh_, model, line, {}, breaks).mass_qq

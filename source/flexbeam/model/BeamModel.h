@@ -202,6 +202,40 @@ public:
     void generalizedLoad(const Eigen::VectorXd& x, const std::vector<StationLoad>& loads,
                          const std::vector<SectionMotion>& motions,
                          GeneralizedLoad& out) const;
+    /** Prepares @p stations (ascending, each in [0, L], m) for the two
+    functions below: their elements, shape functions and partial Gram
+    matrices (LoadStations). Throws std::invalid_argument for a station
+    outside [0, L] or out of order. */
+    LoadStations prepareStations(const std::vector<double>& stations) const;
+    /** sectionMotions() at prepared stations: no shape function computed. */
+    void sectionMotions(const Eigen::VectorXd& x, const Eigen::VectorXd& xd,
+                        const LoadStations& stations,
+                        std::vector<SectionMotion>& motions) const;
+    /** generalizedLoad() at prepared stations (@p loads[i] acts at
+    stations.stations[i]). */
+    void generalizedLoad(const Eigen::VectorXd& x, const LoadStations& stations,
+                         const std::vector<StationLoad>& loads,
+                         const std::vector<SectionMotion>& motions,
+                         GeneralizedLoad& out) const;
+    /** The operators of a load constant along [@p from, @p to] in F
+    (UniformLoadOperators), exact (Gauss per element). Throws
+    std::invalid_argument unless 0 <= from < to <= L. */
+    UniformLoadOperators uniformLoadOperators(double from, double to) const;
+    /** Generalized: adds the generalized forces of the uniform load of
+    @p ops with force @p forcePerLength and moment @p momentPerLength per
+    unit length (N/m, N m/m, in F) at coordinates @p x to @p out
+    (onCoordinates sized numCoordinates() if it is empty): O(n), exact. A
+    planar beam takes m_z through its slope and all of the moment on its
+    root; a moment on a beam that bends out of its plane is refused
+    (std::invalid_argument: evaluate it at stations). Returns this load's
+    share of out.onRoot; with rates @p xd, sets @p coordinatePower to the
+    power of its generalized forces on the coordinates (Q . xd), so that
+    its whole power is that plus the returned wrench . V. */
+    Vector6d addUniformLoad(const UniformLoadOperators& ops, const Eigen::VectorXd& x,
+                            const Eigen::Vector3d& forcePerLength,
+                            const Eigen::Vector3d& momentPerLength, GeneralizedLoad& out,
+                            const Eigen::VectorXd* xd = nullptr,
+                            double* coordinatePower = nullptr) const;
     /** The spatial force (moment about F's origin; force) of @p loads at
     the centroids of @p motions, in F: GeneralizedLoad::onRoot without the
     coordinates' part. */
@@ -350,12 +384,17 @@ private:
     double totalMass_ = 0;
     detail::FeOperators fe_;
     detail::ModalOperators modal_;
+    /** int_e N2'^T N2' of each element (the foreshortening's whole-element
+    integrals of the loads along the beam). */
+    std::vector<Eigen::Matrix4d, Eigen::aligned_allocator<Eigen::Matrix4d>> slopeGram_;
     bool exact_ = false;        ///< InertiaModel::ExactField
     detail::ExactField field_;  ///< its points and bodies (generalized coordinates)
     Eigen::MatrixXd basis_;
     Eigen::VectorXd modalFrequencies_;
 
     void buildModalBasis();
+    /** slopeGram_ of the mesh (AppliedLoads.cpp). */
+    void buildSlopeGram();
     /** The section at @p x with shape @p sh, given its foreshortening @p wc
     and rate @p wcDot (sectionMotionAt(), sectionMotions()). */
     SectionMotion motionOf(const ElementShape& sh, double x, const Eigen::VectorXd& q,

@@ -116,13 +116,17 @@ void BeamSubsystem::Guts::evaluateLoads(const State& s, int b,
                                         const RootKinematics& k, const Eigen::VectorXd& x,
                                         const Eigen::VectorXd& xd, LoadEvaluation& e,
                                         std::vector<double>* power,
-                                        std::vector<SpatialVec>* resultant) const {
+                                        std::vector<SpatialVec>* resultant,
+                                        const LoadStations* prepared) const {
     const BeamModel& model = *beams_[b].model;
     const std::size_t n = samples.size();
     e.stations.resize(n);
     for (std::size_t j = 0; j < n; ++j)
         e.stations[j] = samples[j].station;
-    model.sectionMotions(x, xd, e.stations, e.motions);
+    if (prepared)
+        model.sectionMotions(x, xd, *prepared, e.motions);
+    else
+        model.sectionMotions(x, xd, e.stations, e.motions);
     e.loads.resize(n);
     const Rotation& R_GF = k.R_GF;
     const Vec3 p_GF = matter().getMobilizedBody(beams_[b].hub).getBodyOriginLocation(s) +
@@ -199,8 +203,79 @@ void BeamSubsystem::Guts::evaluateLoads(const State& s, int b,
     }
 }
 
+bool BeamSubsystem::Guts::isUniformOn(int i, int b) const {
+    const LoadRecord& r = loads_[i];
+    if (r.point || r.function || r.frame == LoadFrame::Section)
+        return false;
+    if (std::find(r.pieces.begin(), r.pieces.end(), b) == r.pieces.end())
+        return false;
+    // A moment works through the section's rotation, which is not linear
+    // in q unless the beam is rigid out of its plane.
+    return beams_[b].model->isPlanar() || r.constant.moment == Vec3(0);
+}
+
+void BeamSubsystem::Guts::applyLoads(const State& s, int b, const RootKinematics& k,
+                                     const Eigen::VectorXd& x, const Eigen::VectorXd& xd,
+                                     BeamCache& bc, DynamicsCache& cache) const {
+    const BeamModel& model = *beams_[b].model;
+    GeneralizedLoad& applied = bc.applied;
+    if (!loadSamples_[b].empty()) {
+        evaluateLoads(s, b, loadSamples_[b], k, x, xd, bc.loadEvaluation, &cache.loadPower,
+                      &cache.loadResultant, &loadStations_[b]);
+        model.generalizedLoad(x, loadStations_[b], bc.loadEvaluation.loads,
+                              bc.loadEvaluation.motions, applied);
+    } else {
+        applied.onCoordinates.resize(0);
+        applied.onRoot.setZero();
+        bc.loadEvaluation.loads.clear();
+        bc.loadEvaluation.motions.clear();
+    }
+    if (uniformLoads_[b].empty())
+        return;
+    const SimTK::Vector& amplitude = loadAmplitudes(s);
+    const Rotation& R_GF = k.R_GF;
+    const Vec3 p_GF = matter().getMobilizedBody(beams_[b].hub).getBodyOriginLocation(s) +
+                      k.p_BF_G;
+    const Vector6d V = k.V.spatial();
+    for (const UniformLoad& u : uniformLoads_[b]) {
+        const LoadRecord& r = loads_[u.load];
+        Rotation R_FX; // the load's axes in F
+        if (r.frame == LoadFrame::Ground)
+            R_FX = ~R_GF;
+        else if (r.pieces.front() != b)
+            R_FX = ~R_GF * X_GF(s, r.pieces.front()).R();
+        const double a = amplitude[u.load];
+        const Eigen::Vector3d f = toEigen(R_FX * (a * r.constant.force));
+        const Eigen::Vector3d m = toEigen(R_FX * (a * r.constant.moment));
+        if (!(f.allFinite() && m.allFinite()))
+            throw std::runtime_error("flexbeam::BeamLoad " + std::to_string(u.load) +
+                                     ": non-finite value in F (amplitude " +
+                                     std::to_string(a) + ")");
+        double coordinatePower = 0;
+        const Vector6d W = model.addUniformLoad(u.ops, x, f, m, applied, &xd, &coordinatePower);
+        // Its power is that of its generalized forces (AppliedLoads.h).
+        cache.loadPower[u.load] += coordinatePower + W.dot(V);
+        const Vec3 F_G = R_GF * toSimTK(Eigen::Vector3d(W.tail<3>()));
+        cache.loadResultant[u.load] +=
+            SpatialVec(p_GF % F_G + R_GF * toSimTK(Eigen::Vector3d(W.head<3>())), F_G);
+    }
+}
+
+std::pair<Eigen::Vector3d, Eigen::Vector3d>
+BeamSubsystem::Guts::uniformLoadInF(const State& s, int b, const UniformLoad& u) const {
+    const LoadRecord& r = loads_[u.load];
+    const Rotation R_GF = X_GF(s, b).R();
+    Rotation R_FX;
+    if (r.frame == LoadFrame::Ground)
+        R_FX = ~R_GF;
+    else if (r.pieces.front() != b)
+        R_FX = ~R_GF * X_GF(s, r.pieces.front()).R();
+    const double a = loadAmplitudes(s)[u.load];
+    return {toEigen(R_FX * (a * r.constant.force)), toEigen(R_FX * (a * r.constant.moment))};
+}
+
 Vector6d BeamSubsystem::Guts::appliedLoadBeyond(const State& s, int b, double from) const {
-    if (loadSamples_[b].empty())
+    if (loadSamples_[b].empty() && uniformLoads_[b].empty())
         return Vector6d::Zero();
     std::vector<LoadSample> samples;
     for (int i = 0; i < numLoads(); ++i)

@@ -160,7 +160,12 @@ public:
     (Stage::Dynamics). */
     SimTK::SpatialVec calcResultantInGround(const SimTK::State& state) const;
     /** Number of stations where the load is evaluated (1 for a point load;
-    the quadrature points of a distributed one). */
+    the quadrature points of a distributed one). A constant distributed
+    load in Ground or Root axes (without a moment, unless the beam is
+    planar) enters the equations of motion through exact
+    operators instead (UniformLoadOperators: O(n), no station); force
+    summation (Beam::calcSectionLoads()) still evaluates it at these
+    stations. */
     int getNumStations() const;
     /** Index of this load in its subsystem. */
     int getIndex() const { return index_; }
@@ -177,6 +182,7 @@ with Measure::Integrate for the work of the loads, so that an energy budget
 E - E0 - W_loads = 0 closes. */
 class BeamLoadPower : public SimTK::Measure_<SimTK::Real> {
 public:
+    /** The power of every load of @p beams (which owns the Measure). */
     explicit BeamLoadPower(BeamSubsystem& beams);
     class Implementation;
 };

@@ -496,14 +496,34 @@ int BeamSubsystem::Guts::realizeSubsystemTopologyImpl(State& s) const {
     dynamicsCache_ = allocateCacheEntry(s, Stage::Dynamics, new Value<DynamicsCache>());
     // The loads along the beams: every load's stations on each beam, in
     // order (AppliedLoadEvaluation.cpp), and their amplitudes.
+    // The constant distributed loads in Ground or Root axes by their exact
+    // operators; the others at their stations.
     loadSamples_.assign(beams_.size(), {});
+    loadStations_.assign(beams_.size(), {});
+    uniformLoads_.assign(beams_.size(), {});
     for (int b = 0; b < numBeams(); ++b) {
-        for (int i = 0; i < numLoads(); ++i)
-            appendLoadSamples(i, b, 0.0, loadSamples_[b]);
+        const BeamModel& m = *beams_[b].model;
+        for (int i = 0; i < numLoads(); ++i) {
+            if (!isUniformOn(i, b)) {
+                appendLoadSamples(i, b, 0.0, loadSamples_[b]);
+                continue;
+            }
+            const LoadRecord& r = loads_[i];
+            const std::size_t k =
+                std::find(r.pieces.begin(), r.pieces.end(), b) - r.pieces.begin();
+            const double lo = std::max(r.from - r.pieceStart[k], 0.0);
+            const double hi = std::min(r.to - r.pieceStart[k], m.length());
+            if (hi > lo + 1e-12 * m.length())
+                uniformLoads_[b].push_back({i, m.uniformLoadOperators(lo, hi)});
+        }
         std::stable_sort(loadSamples_[b].begin(), loadSamples_[b].end(),
                          [](const LoadSample& a, const LoadSample& c) {
                              return a.station < c.station;
                          });
+        std::vector<double> stations;
+        for (const LoadSample& smp : loadSamples_[b])
+            stations.push_back(smp.station);
+        loadStations_[b] = m.prepareStations(stations);
     }
     if (!loads_.empty())
         loadAmplitudes_ = allocateDiscreteVariable(
@@ -644,14 +664,29 @@ int BeamSubsystem::Guts::calcDecorativeGeometryAndAppendImpl(
                                    .setTransform(drawn(c.station))
                                    .setColor(Vec3(0.95, 0.6, 0.1)));
         // The loads along the beam as applied at this State's Dynamics stage.
+        auto arrow = [&](double x, const Eigen::Vector3d& force) {
+            const Vec3 f = X_BF.R() * toSimTK(force);
+            const Vec3 start = drawn(x);
+            if (f.norm() > 0)
+                geometry.push_back(SimTK::DecorativeArrow(start, start + d.loadScale * f)
+                                       .setBodyId(body)
+                                       .setColor(Vec3(0.85, 0.1, 0.6)));
+        };
         if (d.loadScale > 0 && numLoads() > 0 && getStage(s) >= Stage::Dynamics)
-            for (const StationLoad& l : dynamicsCache(s).beams[b].loadEvaluation.loads) {
-                const Vec3 f = X_BF.R() * toSimTK(l.force);
-                const Vec3 start = drawn(l.station);
-                if (f.norm() > 0)
-                    geometry.push_back(SimTK::DecorativeArrow(start, start + d.loadScale * f)
-                                           .setBodyId(body)
-                                           .setColor(Vec3(0.85, 0.1, 0.6)));
+            for (const StationLoad& l : dynamicsCache(s).beams[b].loadEvaluation.loads)
+                arrow(l.station, l.force);
+        // A constant distributed load applied by its operators: one arrow
+        // per element it covers, at the middle, the force on that part.
+        if (d.loadScale > 0)
+            for (const UniformLoad& u : uniformLoads_[b]) {
+                const Eigen::Vector3d f = uniformLoadInF(s, b, u).first;
+                const std::vector<double>& nodes = m.nodes();
+                for (int e = 0; e < m.numElements(); ++e) {
+                    const double a = std::max(nodes[e], u.ops.from),
+                                 c = std::min(nodes[e + 1], u.ops.to);
+                    if (c > a)
+                        arrow(0.5 * (a + c), (c - a) * f);
+                }
             }
     }
     return 0;

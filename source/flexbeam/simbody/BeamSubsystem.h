@@ -39,8 +39,11 @@ struct BeamDrawing {
     centroid of their stations, m per N (>= 0; 0, the default: not drawn):
     a point load's force, and for a distributed load the force that each
     quadrature point applies (its value per length times the length it
-    stands for). Moments are not drawn. Only a State realized to
-    Stage::Dynamics has them (a Visualizer report has). */
+    stands for; a constant load in Ground or Root axes, which needs no
+    quadrature points, one arrow per element at its middle: the force on
+    that element). Moments are not drawn. Loads evaluated at stations are
+    drawn for a State realized to Stage::Dynamics (a Visualizer report
+    is). */
     double loadScale = 0;
 };
 

@@ -351,12 +351,9 @@ int BeamSubsystem::Guts::realizeSubsystemDynamicsImpl(const State& s) const {
         const int p = r.parent;
         kin[b] = p < 0 ? rootKinematics(s, b) : childKinematics(b, kin[p], q(s, p), qd(s, p));
         const RootKinematics& k = kin[b];
-        if (!loadSamples_[b].empty()) {
+        if (!loadSamples_[b].empty() || !uniformLoads_[b].empty()) {
             // The loads along the beam, applied through its field.
-            evaluateLoads(s, b, loadSamples_[b], k, qb, qdb, bc.loadEvaluation,
-                          &cache.loadPower, &cache.loadResultant);
-            r.model->generalizedLoad(qb, bc.loadEvaluation.loads, bc.loadEvaluation.motions,
-                                     bc.applied);
+            applyLoads(s, b, k, qb, qdb, bc, cache);
             bc.dynamics = r.model->evaluate(qb, qdb, k.V, bc.applied);
         } else {
             bc.applied.onCoordinates.resize(0);

@@ -56,11 +56,19 @@ double BeamSubsystem::Guts::appliedOutOfPlaneShare(const State& s, int b,
         L += beams_[p].model->length();
     double inPlane = 0;
     const DynamicsCache& cache = dynamicsCache(s);
-    for (int p : piecesOf(b))
+    for (int p : piecesOf(b)) {
         for (const StationLoad& l : cache.beams[p].loadEvaluation.loads) {
             normal += std::abs(l.force.z()) + std::hypot(l.moment.x(), l.moment.y()) / L;
             inPlane += std::hypot(l.force.x(), l.force.y()) + std::abs(l.moment.z()) / L;
         }
+        // The constant distributed loads applied by their operators.
+        for (const UniformLoad& u : uniformLoads(p)) {
+            const auto [f, m] = uniformLoadInF(s, p, u);
+            const double len = u.ops.to - u.ops.from;
+            normal += len * (std::abs(f.z()) + std::hypot(m.x(), m.y()) / L);
+            inPlane += len * (std::hypot(f.x(), f.y()) + std::abs(m.z()) / L);
+        }
+    }
     if (!(normal > 0))
         return 0;
     return inPlane > 0 ? normal / inPlane : std::numeric_limits<double>::infinity();

@@ -137,7 +137,17 @@ public:
                        const RootKinematics& k, const Eigen::VectorXd& x,
                        const Eigen::VectorXd& xd, LoadEvaluation& e,
                        std::vector<double>* power = nullptr,
-                       std::vector<SimTK::SpatialVec>* resultant = nullptr) const;
+                       std::vector<SimTK::SpatialVec>* resultant = nullptr,
+                       const LoadStations* prepared = nullptr) const;
+    /** All loads on piece @p b at Stage::Dynamics: those at stations
+    (evaluateLoads() at loadSamples()) and the constant distributed ones in
+    Ground or Root axes by their exact operators (UniformLoadOperators),
+    into @p bc.applied, with their power and resultant into @p cache. */
+    struct BeamCache;
+    struct DynamicsCache;
+    void applyLoads(const SimTK::State& s, int b, const RootKinematics& k,
+                    const Eigen::VectorXd& x, const Eigen::VectorXd& xd, BeamCache& bc,
+                    DynamicsCache& cache) const;
     /** The resultant of the loads on piece @p b's part [@p from, L] about
     F's origin, in F (Stage::Velocity): the applied share of the section
     loads by force summation. */
@@ -426,8 +436,27 @@ private:
     mutable std::vector<std::vector<int>> carriedSlot_; // beam, carried -> touched_
     mutable SimTK::CacheEntryIndex dynamicsCache_;
     std::vector<LoadRecord> loads_;
-    /** Per beam, every load's stations on it, ascending (topology). */
+    /** Per beam, the stations of the loads evaluated at stations on it,
+    ascending, and the same prepared (topology). */
     mutable std::vector<std::vector<LoadSample>> loadSamples_;
+    mutable std::vector<LoadStations> loadStations_;
+    /** Per beam, the constant distributed loads in Ground or Root axes
+    (without a moment unless the beam is planar): exact operators, no
+    stations (topology). */
+    struct UniformLoad {
+        int load = 0;
+        UniformLoadOperators ops;
+    };
+    mutable std::vector<std::vector<UniformLoad>> uniformLoads_;
+    /** Whether load @p i is applied by its UniformLoadOperators on piece @p b. */
+    bool isUniformOn(int i, int b) const;
+public:
+    /** The force and moment per unit length (in piece @p b's F) of uniform
+    load @p u on it in @p s (Stage::Position), amplitude applied. */
+    std::pair<Eigen::Vector3d, Eigen::Vector3d> uniformLoadInF(const SimTK::State& s, int b,
+                                                               const UniformLoad& u) const;
+    const std::vector<UniformLoad>& uniformLoads(int b) const { return uniformLoads_[b]; }
+private:
     mutable SimTK::DiscreteVariableIndex loadAmplitudes_;
 public:
     /** The cache of the Dynamics stage (realized). */
