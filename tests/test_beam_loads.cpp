@@ -4,7 +4,9 @@
 // dead compressive tip force, floating frames and child beams, the energy
 // budget with dead and follower loads, momentum under an internal pair, a
 // callback that reimplements the built-in air drag, a Winkler foundation,
-// the amplitude as a State variable, and bad input (one test per rule).
+// the amplitude as a State variable and a linearization input, the frames
+// of a load's axes, the out-of-plane indicator, histories, both methods of
+// section loads, the steady-state solve, and bad input (one test per rule).
 
 #include "TestSupport.h"
 

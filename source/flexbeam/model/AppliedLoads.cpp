@@ -26,20 +26,22 @@ namespace flexbeam {
 
 namespace {
 
-using Gram = Eigen::Matrix4d;
+using Gram = Eigen::Map<const Eigen::Matrix4d>;
 
-// int_a^b N2'^T N2' within one element (exact: degree 4, 5-point Gauss).
-Gram gramOf(const BeamMesh& mesh, double a, double b) {
-    Gram G = Gram::Zero();
+// int_a^b N2'^T N2' within one element (exact: degree 4, 5-point Gauss),
+// column by column.
+std::array<double, 16> gramOf(const BeamMesh& mesh, double a, double b) {
+    std::array<double, 16> out{};
     if (b <= a)
-        return G;
+        return out;
+    Eigen::Map<Eigen::Matrix4d> G(out.data());
     const double h = 0.5 * (b - a);
     for (int g = 0; g < detail::kGauss; ++g) {
         const ElementShape sh = mesh.shapeAt(a + h * (1 + detail::kGaussX[g]));
         const Eigen::Map<const Eigen::Vector4d> d(sh.dn2);
         G.noalias() += (h * detail::kGaussW[g]) * d * d.transpose();
     }
-    return G;
+    return out;
 }
 
 // The in-plane (w2, psi) and out-of-plane (w3, chi) DOF indices of element
@@ -52,7 +54,8 @@ ElementDofs dofsOf(const BeamMesh& mesh, int e) {
     return {{mesh.dofIndex(e, D::Transverse), mesh.dofIndex(e, D::Slope),
              mesh.dofIndex(e + 1, D::Transverse), mesh.dofIndex(e + 1, D::Slope)},
             {mesh.dofIndex(e, D::OutOfPlane), mesh.dofIndex(e, D::OutOfPlaneSlope),
-             mesh.dofIndex(e + 1, D::OutOfPlane), mesh.dofIndex(e + 1, D::OutOfPlaneSlope)}};
+             mesh.dofIndex(e + 1, D::OutOfPlane),
+             mesh.dofIndex(e + 1, D::OutOfPlaneSlope)}};
 }
 
 Eigen::Vector4d gather(const int (&idx)[4], const Eigen::VectorXd& q) {
@@ -62,7 +65,8 @@ Eigen::Vector4d gather(const int (&idx)[4], const Eigen::VectorXd& q) {
     return v;
 }
 
-void scatter(const int (&idx)[4], const Eigen::Vector4d& v, double scale, Eigen::VectorXd& Q) {
+void scatter(const int (&idx)[4], const Eigen::Vector4d& v, double scale,
+             Eigen::VectorXd& Q) {
     for (int r = 0; r < 4; ++r)
         if (idx[r] >= 0)
             Q[idx[r]] += scale * v[r];
@@ -71,8 +75,9 @@ void scatter(const int (&idx)[4], const Eigen::Vector4d& v, double scale, Eigen:
 // int (w2'^2 + w3'^2) and its rate over a part of an element whose Gram
 // matrix is G, from the element's DOFs.
 // (the out-of-plane family only if @p both: a planar beam has none).
-std::pair<double, double> slopeSquares(const Gram& G, const int (&i2)[4], const int (&i3)[4],
-                                       bool both, const Eigen::VectorXd& q,
+std::pair<double, double> slopeSquares(const Gram& G, const int (&i2)[4],
+                                       const int (&i3)[4], bool both,
+                                       const Eigen::VectorXd& q,
                                        const Eigen::VectorXd& qd) {
     const Eigen::Vector4d a2 = gather(i2, q);
     const Eigen::Vector4d G2 = G * a2;
@@ -120,8 +125,9 @@ void checkAscending(const char* function, double s, double previous, double L) {
 
 } // namespace
 
-SectionMotion BeamModel::motionOf(const ElementShape& sh, double x, const Eigen::VectorXd& q,
-                                  const Eigen::VectorXd& qd, double wc, double wcDot) const {
+SectionMotion BeamModel::motionOf(const ElementShape& sh, double x,
+                                  const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                                  double wc, double wcDot) const {
     SectionMotion m;
     m.position = Eigen::Vector3d(x + detail::dotRow(sh.idx1, sh.n1, q) + wc,
                                  detail::dotRow(sh.idx2, sh.n2, q),
@@ -136,7 +142,8 @@ SectionMotion BeamModel::motionOf(const ElementShape& sh, double x, const Eigen:
     if (isPlanar()) {
         // R_FS = Rz(psi): no out-of-plane slope, no twist.
         m.rotation = Rz;
-        m.angularVelocity = detail::dotRow(sh.idx2, sh.dn2, qd) * Eigen::Vector3d::UnitZ();
+        m.angularVelocity =
+            detail::dotRow(sh.idx2, sh.dn2, qd) * Eigen::Vector3d::UnitZ();
         return m;
     }
     const double chi = detail::dotRow(sh.idx3, sh.dn2, q);
@@ -202,12 +209,13 @@ void BeamModel::sectionMotions(const Eigen::VectorXd& x, const Eigen::VectorXd& 
         if (ccm) {
             for (; eDone < e; ++eDone) {
                 const ElementDofs d = dofsOf(mesh_, eDone);
-                const auto [v, r] = slopeSquares(slopeGram_[eDone], d.i2, d.i3, both, q, qd);
+                const auto [v, r] =
+                    slopeSquares(Gram(slopeGram_[eDone].data()), d.i2, d.i3, both, q, qd);
                 whole += v;
                 wholeRate += r;
             }
-            const auto [v, r] =
-                slopeSquares(st.partialGram[i], sh.idx2, sh.idx3, both, q, qd);
+            const auto [v, r] = slopeSquares(Gram(st.partialGram[i].data()), sh.idx2,
+                                             sh.idx3, both, q, qd);
             wc = -0.5 * (whole + v);
             wcDot = -0.5 * (wholeRate + r);
         }
@@ -215,7 +223,8 @@ void BeamModel::sectionMotions(const Eigen::VectorXd& x, const Eigen::VectorXd& 
     }
 }
 
-void BeamModel::generalizedLoad(const Eigen::VectorXd& x, const std::vector<StationLoad>& loads,
+void BeamModel::generalizedLoad(const Eigen::VectorXd& x,
+                                const std::vector<StationLoad>& loads,
                                 const std::vector<SectionMotion>& motions,
                                 GeneralizedLoad& out) const {
     std::vector<double> stations;
@@ -260,7 +269,8 @@ void BeamModel::generalizedLoad(const Eigen::VectorXd& x, const LoadStations& st
         if (ccm)
             for (; eDone < e; ++eDone) {
                 const ElementDofs d = dofsOf(mesh_, eDone);
-                addSlopeGradient(slopeGram_[eDone], d.i2, d.i3, both, q, -axialBeyond, Q);
+                addSlopeGradient(Gram(slopeGram_[eDone].data()), d.i2, d.i3, both, q,
+                                 -axialBeyond, Q);
             }
         const Eigen::Vector3d& f = l.force;
         const Eigen::Vector3d& m = l.moment;
@@ -270,7 +280,8 @@ void BeamModel::generalizedLoad(const Eigen::VectorXd& x, const LoadStations& st
         addRow(sh.idx3, sh.n2, f.z(), Q);
         // ... and its foreshortening up to the station in its own element.
         if (ccm)
-            addSlopeGradient(st.partialGram[i], sh.idx2, sh.idx3, both, q, -f.x(), Q);
+            addSlopeGradient(Gram(st.partialGram[i].data()), sh.idx2, sh.idx3, both, q,
+                             -f.x(), Q);
         axialBeyond -= f.x();
         // The couple through the section's virtual rotation Gamma (dphi,
         // dtheta_y, dtheta_z), theta_y = -chi, theta_z = psi.
@@ -298,9 +309,9 @@ void BeamModel::generalizedLoad(const Eigen::VectorXd& x, const LoadStations& st
 UniformLoadOperators BeamModel::uniformLoadOperators(double from, double to) const {
     if (!(from >= 0 && to > from && to <= length()))
         throw std::invalid_argument(
-            "flexbeam::BeamModel::uniformLoadOperators: the span [" + std::to_string(from) +
-            ", " + std::to_string(to) + "] m must satisfy 0 <= from < to <= L = " +
-            std::to_string(length()) + " m");
+            "flexbeam::BeamModel::uniformLoadOperators: the span [" +
+            std::to_string(from) + ", " + std::to_string(to) +
+            "] m must satisfy 0 <= from < to <= L = " + std::to_string(length()) + " m");
     UniformLoadOperators ops;
     ops.from = from;
     ops.to = to;
@@ -350,13 +361,15 @@ UniformLoadOperators BeamModel::uniformLoadOperators(double from, double to) con
     return ops;
 }
 
-Vector6d BeamModel::addUniformLoad(const UniformLoadOperators& ops, const Eigen::VectorXd& x,
-                                   const Eigen::Vector3d& f, const Eigen::Vector3d& m,
-                                   GeneralizedLoad& out, const Eigen::VectorXd* xd,
+Vector6d BeamModel::addUniformLoad(const UniformLoadOperators& ops,
+                                   const Eigen::VectorXd& x, const Eigen::Vector3d& f,
+                                   const Eigen::Vector3d& m, GeneralizedLoad& out,
+                                   const Eigen::VectorXd* xd,
                                    double* coordinatePower) const {
     if (!isPlanar() && !m.isZero(0.0))
         throw std::invalid_argument(
-            "flexbeam::BeamModel::addUniformLoad: a moment on a beam that bends out of its "
+            "flexbeam::BeamModel::addUniformLoad: a moment on a beam that bends out of "
+            "its "
             "plane works through the section's rotation (about z_F too: the twist turns "
             "with the out-of-plane slope); evaluate it at stations (generalizedLoad())");
     Eigen::VectorXd qr; // the FE DOFs of a reduced beam

@@ -30,7 +30,7 @@ Legendre per interval between nodes and the load's breaks). */
 #include "flexbeam/model/Spatial.h"
 
 #include <Eigen/Core>
-#include <Eigen/StdVector>
+#include <array>
 #include <vector>
 
 namespace flexbeam {
@@ -68,8 +68,11 @@ struct LoadStations {
     std::vector<double> stations;         ///< ascending, in [0, L], m
     std::vector<int> element;             ///< the element of each station
     std::vector<ElementShape> shape;      ///< the shape functions at each station
-    /** int_{x_e}^{s} N2'^T N2' dx, 1/m (Hermite functions of the element). */
-    std::vector<Eigen::Matrix4d, Eigen::aligned_allocator<Eigen::Matrix4d>> partialGram;
+    /** int_{x_e}^{s} N2'^T N2' dx, 1/m (Hermite functions of the element),
+    a 4 x 4 matrix column by column (plain arrays: no fixed-size Eigen type
+    in a container of a public header, which a user's `using namespace
+    SimTK` would make ambiguous). */
+    std::vector<std::array<double, 16>> partialGram;
     std::size_t size() const { return stations.size(); } ///< number of stations
 };
 
@@ -90,7 +93,8 @@ loads are evaluated at quadrature points instead (BeamModel::
 generalizedLoad()); a planar beam takes m_z through its slope and passes
 m_x, m_y to its root. */
 struct UniformLoadOperators {
-    double from = 0, to = 0;                    ///< the span, m
+    double from = 0;                            ///< the span's start, m
+    double to = 0;                              ///< the span's end, m
     Eigen::Matrix<double, Eigen::Dynamic, 3> C; ///< FE, N per (N/m)
     Eigen::VectorXd cz;                         ///< FE, for m_z
     BandMatrix K;                               ///< FE; empty for the TLM

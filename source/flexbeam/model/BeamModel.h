@@ -50,6 +50,7 @@ the same equations run on projected k x k operators, O(k^2). */
 #include "flexbeam/model/detail/SecondOrderInertia.h"
 
 #include <Eigen/Core>
+#include <array>
 #include <functional>
 #include <string>
 #include <utility>
@@ -386,7 +387,7 @@ private:
     detail::ModalOperators modal_;
     /** int_e N2'^T N2' of each element (the foreshortening's whole-element
     integrals of the loads along the beam). */
-    std::vector<Eigen::Matrix4d, Eigen::aligned_allocator<Eigen::Matrix4d>> slopeGram_;
+    std::vector<std::array<double, 16>> slopeGram_; // 4 x 4, column by column
     bool exact_ = false;        ///< InertiaModel::ExactField
     detail::ExactField field_;  ///< its points and bodies (generalized coordinates)
     Eigen::MatrixXd basis_;

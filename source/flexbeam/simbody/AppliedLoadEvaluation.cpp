@@ -137,7 +137,7 @@ void BeamSubsystem::Guts::evaluateLoads(const State& s, int b,
     // The load Beams' root frames (LoadFrame::Root): this piece's own or
     // its Beam's first piece's; found once per call.
     int rootSeen = -1;
-    Rotation R_GRoot;
+    Eigen::Matrix3d R_GRoot = Eigen::Matrix3d::Identity();
     for (std::size_t j = 0; j < n; ++j) {
         const LoadSample& smp = samples[j];
         const LoadRecord& r = loads_[smp.load];
@@ -180,11 +180,11 @@ void BeamSubsystem::Guts::evaluateLoads(const State& s, int b,
         case LoadFrame::Root: {
             const int root = r.pieces.front();
             if (root != rootSeen) {
-                R_GRoot = root == b ? R_GF : X_GF(s, root).R();
+                R_GRoot = toEigen(root == b ? R_GF : X_GF(s, root).R());
                 rootSeen = root;
             }
-            f_G = R_GRoot * f_G;
-            m_G = R_GRoot * m_G;
+            f_G = toSimTK(Eigen::Vector3d(R_GRoot * toEigen(f_G)));
+            m_G = toSimTK(Eigen::Vector3d(R_GRoot * toEigen(m_G)));
             break;
         }
         case LoadFrame::Section:
@@ -239,14 +239,14 @@ void BeamSubsystem::Guts::applyLoads(const State& s, int b, const RootKinematics
     const Vector6d V = k.V.spatial();
     for (const UniformLoad& u : uniformLoads_[b]) {
         const LoadRecord& r = loads_[u.load];
-        Rotation R_FX; // the load's axes in F
+        Eigen::Matrix3d R_FX = Eigen::Matrix3d::Identity(); // the load's axes in F
         if (r.frame == LoadFrame::Ground)
-            R_FX = ~R_GF;
+            R_FX = toEigen(R_GF).transpose();
         else if (r.pieces.front() != b)
-            R_FX = ~R_GF * X_GF(s, r.pieces.front()).R();
+            R_FX = toEigen(R_GF).transpose() * toEigen(X_GF(s, r.pieces.front()).R());
         const double a = amplitude[u.load];
-        const Eigen::Vector3d f = toEigen(R_FX * (a * r.constant.force));
-        const Eigen::Vector3d m = toEigen(R_FX * (a * r.constant.moment));
+        const Eigen::Vector3d f = R_FX * toEigen(a * r.constant.force);
+        const Eigen::Vector3d m = R_FX * toEigen(a * r.constant.moment);
         if (!(f.allFinite() && m.allFinite()))
             throw std::runtime_error("flexbeam::BeamLoad " + std::to_string(u.load) +
                                      ": non-finite value in F (amplitude " +
@@ -264,14 +264,14 @@ void BeamSubsystem::Guts::applyLoads(const State& s, int b, const RootKinematics
 std::pair<Eigen::Vector3d, Eigen::Vector3d>
 BeamSubsystem::Guts::uniformLoadInF(const State& s, int b, const UniformLoad& u) const {
     const LoadRecord& r = loads_[u.load];
-    const Rotation R_GF = X_GF(s, b).R();
-    Rotation R_FX;
+    const Eigen::Matrix3d R_GF = toEigen(X_GF(s, b).R());
+    Eigen::Matrix3d R_FX = Eigen::Matrix3d::Identity();
     if (r.frame == LoadFrame::Ground)
-        R_FX = ~R_GF;
+        R_FX = R_GF.transpose();
     else if (r.pieces.front() != b)
-        R_FX = ~R_GF * X_GF(s, r.pieces.front()).R();
+        R_FX = R_GF.transpose() * toEigen(X_GF(s, r.pieces.front()).R());
     const double a = loadAmplitudes(s)[u.load];
-    return {toEigen(R_FX * (a * r.constant.force)), toEigen(R_FX * (a * r.constant.moment))};
+    return {R_FX * toEigen(a * r.constant.force), R_FX * toEigen(a * r.constant.moment)};
 }
 
 Vector6d BeamSubsystem::Guts::appliedLoadBeyond(const State& s, int b, double from) const {
