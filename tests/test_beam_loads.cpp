@@ -736,3 +736,34 @@ TEST(BeamLoadSteadyState, ASlowlySpinningBladeDeflectsUnderItsLoad) {
     // Omega^2 rho L^4 / EI ~ 1e-7: the stiffening is below the tolerance.
     EXPECT_NEAR(m.beam->getTipDeflection(s), exact, 1e-6 * exact);
 }
+
+// The Displacement method does not evaluate the loads beyond the cut (it
+// reads the deformation only); force summation does, once per station on
+// (x, L]. An inextensible beam's axial force is the force summation's, so
+// there both methods evaluate them.
+TEST(BeamLoadSectionLoads, TheDisplacementMethodDoesNotCallTheLoadFunctions) {
+    for (bool axial : {true, false}) {
+        BeamOptions o = cantileverOptions(4, false);
+        o.axialDofs = axial;
+        Cantilever c(steelStrip(), o);
+        auto calls = std::make_shared<int>(0);
+        BeamLoad::distributed(
+            c.beams, *c.beam,
+            [calls](const State&, const SectionKinematics&) {
+                ++*calls;
+                return LoadValue{Vec3(0, 1, 0), Vec3(0)};
+            },
+            LoadFrame::Ground);
+        State s = c.system.realizeTopology();
+        c.system.realize(s, Stage::Acceleration);
+        *calls = 0;
+        c.beam->calcSectionLoads(s, 0.2, SectionLoadMethod::Displacement);
+        if (axial)
+            EXPECT_EQ(*calls, 0);
+        else
+            EXPECT_GT(*calls, 0);
+        *calls = 0;
+        c.beam->calcSectionLoads(s, 0.2, SectionLoadMethod::ForceSummation);
+        EXPECT_GT(*calls, 0);
+    }
+}

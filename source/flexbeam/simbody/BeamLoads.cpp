@@ -18,8 +18,14 @@ SectionLoads Beam::calcSectionLoads(const SimTK::State& s, double x,
     checkArcLength("calcSectionLoads", x);
     const auto [p, xl] = locate(x);
     const BeamSubsystem::Guts::LoadState l = guts_->loadState(s, p, "calcSectionLoads");
-    return guts_->beam(p).model->sectionLoads(xl, l.x, l.xd, l.xdd, l.V, l.A, l.ports,
-                                              method, guts_->appliedLoadBeyond(s, p, xl));
+    const BeamModel& m = *guts_->beam(p).model;
+    // The loads beyond the cut enter the force summation only (and the
+    // axial force of an inextensible beam): the Displacement method does
+    // not evaluate them.
+    const bool summed =
+        method == SectionLoadMethod::ForceSummation || !m.mesh().hasAxialDofs();
+    return m.sectionLoads(xl, l.x, l.xd, l.xdd, l.V, l.A, l.ports, method,
+                          summed ? guts_->appliedLoadBeyond(s, p, xl) : Vector6d::Zero());
 }
 
 SimTK::SpatialVec Beam::calcRootReaction(const SimTK::State& s) const {
@@ -57,9 +63,12 @@ Beam::StressPeak Beam::calcMaxFibreStress(const SimTK::State& s,
         for (double b : m.profile().breaks())
             at.insert(at.end(), {{b, b}, {b, std::max(0.0, b - 1e-9 * m.length())}});
         for (const auto& [x, xs] : at) {
+            const bool summed =
+                method == SectionLoadMethod::ForceSummation || !m.mesh().hasAxialDofs();
             const SectionLoads loads =
                 m.sectionLoads(x, l.x, l.xd, l.xdd, l.V, l.A, l.ports, method,
-                               guts_->appliedLoadBeyond(s, all[i], x));
+                               summed ? guts_->appliedLoadBeyond(s, all[i], x)
+                                      : Vector6d::Zero());
             const double sigma = maxFibreStress(loads, m.sectionAt(xs).stress, !m.isPlanar());
             if (sigma > peak.stress) {
                 peak.stress = sigma;
