@@ -38,6 +38,18 @@ constexpr double kW[5][5] = {
     {0.2369268850561891, 0.4786286704993665, 0.5688888888888889, 0.4786286704993665,
      0.2369268850561891}};
 
+// The axes of a constant load (Ground or the load Beam's root frame) in
+// piece b's F, given R_GF and a function giving a piece's frame in Ground.
+template <class RootRotation>
+Eigen::Matrix3d loadAxesInF(LoadFrame frame, int root, int b, const Eigen::Matrix3d& R_GF,
+                            RootRotation rootInGround) {
+    if (frame == LoadFrame::Ground)
+        return R_GF.transpose();
+    if (root != b)
+        return R_GF.transpose() * rootInGround(root);
+    return Eigen::Matrix3d::Identity();
+}
+
 bool finite(const Vec3& v) {
     return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
 }
@@ -239,11 +251,9 @@ void BeamSubsystem::Guts::applyLoads(const State& s, int b, const RootKinematics
     const Vector6d V = k.V.spatial();
     for (const UniformLoad& u : uniformLoads_[b]) {
         const LoadRecord& r = loads_[u.load];
-        Eigen::Matrix3d R_FX = Eigen::Matrix3d::Identity(); // the load's axes in F
-        if (r.frame == LoadFrame::Ground)
-            R_FX = toEigen(R_GF).transpose();
-        else if (r.pieces.front() != b)
-            R_FX = toEigen(R_GF).transpose() * toEigen(X_GF(s, r.pieces.front()).R());
+        const Eigen::Matrix3d R_FX = loadAxesInF(
+            r.frame, r.pieces.front(), b, toEigen(R_GF),
+            [&](int p) { return toEigen(X_GF(s, p).R()); }); // the load's axes in F
         const double a = amplitude[u.load];
         const Eigen::Vector3d f = R_FX * toEigen(a * r.constant.force);
         const Eigen::Vector3d m = R_FX * toEigen(a * r.constant.moment);
@@ -264,12 +274,9 @@ void BeamSubsystem::Guts::applyLoads(const State& s, int b, const RootKinematics
 std::pair<Eigen::Vector3d, Eigen::Vector3d>
 BeamSubsystem::Guts::uniformLoadInF(const State& s, int b, const UniformLoad& u) const {
     const LoadRecord& r = loads_[u.load];
-    const Eigen::Matrix3d R_GF = toEigen(X_GF(s, b).R());
-    Eigen::Matrix3d R_FX = Eigen::Matrix3d::Identity();
-    if (r.frame == LoadFrame::Ground)
-        R_FX = R_GF.transpose();
-    else if (r.pieces.front() != b)
-        R_FX = R_GF.transpose() * toEigen(X_GF(s, r.pieces.front()).R());
+    const Eigen::Matrix3d R_FX =
+        loadAxesInF(r.frame, r.pieces.front(), b, toEigen(X_GF(s, b).R()),
+                    [&](int p) { return toEigen(X_GF(s, p).R()); });
     const double a = loadAmplitudes(s)[u.load];
     return {R_FX * toEigen(a * r.constant.force), R_FX * toEigen(a * r.constant.moment)};
 }
